@@ -1,10 +1,10 @@
 """Speed-accuracy trade of a study: run it at several dx and tabulate error and wall time.
 
-    python benchmarks/speed_accuracy.py wave_tank --dx 0.02 0.01 [0.005] [--set key=value ...]
+    python benchmarks/speed_accuracy.py wave_tank --dx 0.02 0.01 [0.005] [--set key=value ...] [--tag NAME]
     python benchmarks/speed_accuracy.py dam_break --dx 0.01 0.005 0.0025
 
-Each run writes its own folder under runs/speed_accuracy/STUDY/dx_<dx>/; the
-table (markdown) is printed and written to benchmarks/results/STUDY_speed_accuracy.md.
+Each run writes its own folder under runs/speed_accuracy/STUDY/dx_<dx>[_<tag>]/; the
+table (markdown) is printed and written to benchmarks/results/STUDY[_<tag>]_speed_accuracy.md.
 The columns are the study's own error figures from summary.json.
 """
 from __future__ import annotations
@@ -22,9 +22,9 @@ from studies.runner import run_study  # noqa: E402
 
 FIGURES = {
     "wave_tank": ["wave_height_err_x2", "wave_height_err_x4", "period_err_x2", "period_err_x4",
-                  "a1_err_stream_x4", "reflection_coefficient"],
+                  "a1_err_stream_x4", "incident_a1_err_stream", "reflection_coefficient"],
     "wave_tank_fb": ["wave_height_err_x1.8", "wave_height_err_x3.6", "period_err_x1.8", "period_err_x3.6",
-                     "a1_err_stream_x3.6", "reflection_coefficient"],
+                     "a1_err_stream_x3.6", "incident_a1_err_stream", "reflection_coefficient"],
     "dam_break": ["p1_first_peak", "p1_plateau_mean", "p1_second_peak", "p1_rms_vs_experiment"],
     "dam_break_front": ["front_rms_rel_err"],
     "hydrostatic": ["p_bottom_rel_err", "max_u_over_sqrt_gd"],
@@ -36,6 +36,7 @@ def main() -> int:
     ap.add_argument("study")
     ap.add_argument("--dx", type=float, nargs="+", required=True)
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--tag", default="", help="name of this variant (e.g. cfl): kept apart from the default runs")
     ap.add_argument("--from-runs", action="store_true",
                     help="tabulate the summary.json of runs already in runs/speed_accuracy/STUDY/ (no stepping)")
     args = ap.parse_args()
@@ -43,27 +44,30 @@ def main() -> int:
     cols = FIGURES.get(args.study, [])
     rows = []
     for dx in args.dx:
-        folder = ROOT / "runs" / "speed_accuracy" / args.study / f"dx_{dx:g}"
+        folder = ROOT / "runs" / "speed_accuracy" / args.study / (f"dx_{dx:g}" + (f"_{args.tag}" if args.tag else ""))
         if args.from_runs:
             s = json.loads((folder / "summary.json").read_text())
         else:
             s = run_study(args.study, extra | {"dx": dx}, folder, progress=True)
         rows.append(s)
         print(json.dumps({k: s.get(k) for k in ["dx", "n_particles", "n_steps", "wall_s"] + cols}), flush=True)
-    head = ["dx (m)", "particles", "steps", "wall (s)", "M particle-steps/s", "status"] + cols
+    head = ["dx (m)", "dt (s)", "particles", "steps", "wall (s)", "M particle-steps/s", "status"] + cols
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for s in rows:
-        vals = [f"{s['dx']:g}", str(s["n_particles"]), str(s["n_steps"]), f"{s['wall_s']:.0f}",
+        dt = s.get("dt", "-")
+        vals = [f"{s['dx']:g}", f"{dt:.3g}" if isinstance(dt, float) else str(dt), str(s["n_particles"]), str(s["n_steps"]), f"{s['wall_s']:.0f}",
                 f"{s['particle_steps_per_s'] / 1e6:.2f}",
                 s["status"] if not s.get("figures_partial") else f"{s['status']} at t = {s['t_reached']:.3g} s"]
         vals += [("-" if s.get(c) is None else f"{s[c]:.4g}") for c in cols]
         lines.append("| " + " | ".join(vals) + " |")
     table = "\n".join(lines)
     print(table)
-    out = ROOT / "benchmarks" / "results" / f"{args.study}_speed_accuracy.md"
+    tag = f"_{args.tag}" if args.tag else ""
+    out = ROOT / "benchmarks" / "results" / f"{args.study}{tag}_speed_accuracy.md"
     out.parent.mkdir(exist_ok=True)
-    out.write_text(f"# {args.study}: speed-accuracy\n\n`python benchmarks/speed_accuracy.py {args.study} "
-                   f"--dx {' '.join(f'{d:g}' for d in args.dx)}`\n\n{table}\n")
+    command = " ".join(["python benchmarks/speed_accuracy.py", args.study, "--dx", *(f"{d:g}" for d in args.dx),
+                        *(f"--set {o}" for o in args.overrides), *(["--tag", args.tag] if args.tag else [])])
+    out.write_text(f"# {args.study}{tag}: speed-accuracy\n\n`{command}`\n\n{table}\n")
     return 0
 
 

@@ -8,6 +8,7 @@ from .eos import PhaseEOS
 from .kernels import KERNELS, SUPPORT_FACTOR
 
 DELTA_FORMS = ("molteni", "antuono")
+WALL_SHEARS = ("artificial", "laminar", "none")
 
 
 @dataclass(frozen=True)
@@ -19,7 +20,11 @@ class FluidOptions:
     artificial viscosity (eq. 5) or None; delta: density-diffusion coefficient
     (eq. 3, typically 0.1) or None, in the ``delta_form`` of Molteni &
     Colagrossi (2009) or Antuono et al. (2012); mu: dynamic viscosity per phase
-    (Pa s) or None; free_slip: walls exert no shear; skin: cell-size margin as
+    (Pa s) or None; wall_shear: how solids act on the fluid's shear, "artificial"
+    (the artificial viscosity against the solid's velocity, as DualSPHysics, and the
+    laminar term with Adami's no-slip ghost velocity where mu is set), "laminar"
+    (no-slip through the laminar term alone: the physical wall shear, needs mu) or
+    "none" (free slip); skin: cell-size margin as
     a fraction of the kernel support; rho_band: sane density band, fraction
     of rho0; periodic_x: (x_lo, x_hi) of a domain periodic in x (m), or None.
     """
@@ -33,7 +38,7 @@ class FluidOptions:
     delta: float | None = None
     delta_form: str = "molteni"
     mu: tuple[float, ...] | None = None
-    free_slip: bool = False
+    wall_shear: str = "artificial"
     skin: float = 0.1
     rho_band: tuple[float, float] = field(default=(0.8, 1.2))
     periodic_x: tuple[float, float] | None = None
@@ -53,6 +58,10 @@ class FluidOptions:
             raise ValueError(f"delta: must be >= 0, got {self.delta}")
         if self.delta_form not in DELTA_FORMS:
             raise ValueError(f"delta_form: must be one of {DELTA_FORMS}, got {self.delta_form!r}")
+        if self.wall_shear not in WALL_SHEARS:
+            raise ValueError(f"wall_shear: must be one of {WALL_SHEARS}, got {self.wall_shear!r}")
+        if self.wall_shear == "laminar" and self.mu is None:
+            raise ValueError("wall_shear: 'laminar' puts the no-slip in the laminar term, which needs mu")
         if self.mu is not None:
             if len(self.mu) != len(self.phases):
                 raise ValueError(f"mu: one viscosity per phase expected ({len(self.phases)}), got {len(self.mu)}")

@@ -31,8 +31,8 @@ SNAPSHOT_TSTAR = 6.4
 
 @dataclass
 class Params(Numerics):
-    """Dam break.  Lengths in m; dt (s) None: the paper's 5e-5 s scaled with dx/0.0025
-    (dt_mode "fixed") or eqs. 17-19 with ``cfl`` (dt_mode "cfl"); t_end None: 8 sqrt(H/g);
+    """Dam break.  Lengths in m; the paper's dt is 5e-5 s at dx = 0.0025 (see Numerics
+    for dt_mode); t_end None: 8 sqrt(H/g);
     ``smoothing``: width in t sqrt(g/H) of the running mean the figures are taken from."""
 
     dx: float = PAPER_DX
@@ -41,9 +41,6 @@ class Params(Numerics):
     tank_length: float = 1.6
     tank_height: float = 0.6
     wall_layers: int = 3
-    dt: float | None = None
-    dt_mode: str = "fixed"
-    cfl: float = 0.25
     t_end: float | None = None
     snapshot_interval: float = 0.05
     smoothing: float = 0.05
@@ -54,7 +51,6 @@ class Params(Numerics):
         require(self.L <= self.tank_length, "L", f"water ({self.L} m long) outside the tank ({self.tank_length} m)")
         require(self.H <= self.tank_height, "H", f"water ({self.H} m high) outside the tank ({self.tank_height} m)")
         require(self.dx <= self.H / 10, "dx", f"{self.dx} m is too coarse for H = {self.H} m (need dx <= H/10)")
-        require(self.dt_mode in ("fixed", "cfl"), "dt_mode", f"must be 'fixed' or 'cfl', got {self.dt_mode!r}")
         require(self.wall_layers >= 3, "wall_layers", "need at least 3 layers to fill the kernel support (h = 1.5 dx)")
         require(self.t_end is None or self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
         require(self.snapshot_interval > 0, "snapshot_interval", "must be positive")
@@ -70,9 +66,7 @@ class Params(Numerics):
 
     @property
     def step(self) -> float | None:
-        if self.dt_mode == "cfl":
-            return None
-        return self.dt if self.dt is not None else PAPER_DT * self.dx / PAPER_DX
+        return self.time_step(PAPER_DT, PAPER_DX)
 
 
 def build(p: Params) -> Scene:

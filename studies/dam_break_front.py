@@ -33,7 +33,6 @@ class Params(Numerics):
     a: float = 0.1
     height_ratio: float = 2.0
     tank_length: float | None = None
-    dt: float | None = None
     t_end: float | None = None
 
     def __post_init__(self) -> None:
@@ -77,10 +76,10 @@ def build(p: Params) -> Scene:
     c0 = opt.c_max
     solver = water_in_box(opt, (0.0, 0.0, p.a, height), (p.tank, 1.5 * height), 3,
                           closed_top=True, still_level=height)
-    dt = p.dt if p.dt is not None else PAPER_DT * p.dx / PAPER_DX
+    dt = p.time_step(PAPER_DT, PAPER_DX)
     params = asdict(p) | {"c0": c0, "dt_used": dt, "t_end_used": p.run_time}
     return Scene("dam_break_front", solver, p.run_time, dt, params, [SurgeFront("front", 2.0 * p.dx), MaxSpeed()],
-                 Schedule(steps=10), Schedule(interval=p.run_time / 5))
+                 Schedule(steps=10), Schedule(interval=p.run_time / 5), cfl=p.cfl)
 
 
 def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:

@@ -30,7 +30,7 @@ class Params(Numerics):
     depth: float = 0.5
     width: float = 0.5
     t_end: float = 1.0
-    cfl: float = 0.25
+    dt_mode: str = "cfl"
     wall_layers: int = 3
 
     def __post_init__(self) -> None:
@@ -47,7 +47,7 @@ def build(p: Params) -> Scene:
     solver = water_in_box(opt, (0.0, 0.0, p.width, p.depth), (p.width, 1.5 * p.depth), p.wall_layers,
                           closed_top=False, still_level=p.depth)
     probes = [PressureProbe("p_bottom", 0.5 * p.width, 0.0), MaxSpeed()]
-    return Scene("hydrostatic", solver, p.t_end, None, asdict(p) | {"c0": c0}, probes,
+    return Scene("hydrostatic", solver, p.t_end, p.time_step(), asdict(p) | {"c0": c0}, probes,
                  Schedule(interval=p.t_end / 200), Schedule(interval=p.t_end / 4), cfl=p.cfl)
 
 

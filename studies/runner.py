@@ -38,6 +38,7 @@ def run_study(name: str, values: dict[str, Any], folder: Path, progress: bool = 
         "setup_s": setup_s,
         "particle_steps_per_s": result.particle_steps_per_s,
         "dx": params.dx,
+        "dt": scene.dt if scene.dt is not None else f"eqs. 17-19, CFL {scene.cfl:g}",
         "t_end": scene.t_end,
     }
     summary |= _figures(study, params, scene, result, Path(folder))

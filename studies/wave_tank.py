@@ -21,8 +21,9 @@ from wavemaker import (
     WaveTheoryWarning,
     arrival_time,
     harmonic_fit,
-    reflection_from_harmonics,
+    reflection_from_array,
     wave_for_piston,
+    wavelength,
     zero_upcrossing,
 )
 
@@ -41,7 +42,11 @@ class Params(Numerics):
     """Wave tank (lengths m, times s).  depth d, wave height H, period T, piston
     ``order`` 1 or 2 with a ramp of ``ramp_periods``; flat bed ``flat_length`` from the
     piston, then a beach of slope 1:``beach_slope`` up to ``freeboard`` above still water.
-    dt None: the paper's 1e-4 s at dx = 0.01 m, scaled with dx (a constant CFL number)."""
+    The paper's dt is 1e-4 s at dx = 0.01 m (see Numerics for dt_mode).
+    The no-slip bed and beach are water's own (mu = 1e-3 Pa s through Adami's ghost
+    velocity, wall_shear "laminar"); the artificial viscosity alpha acts between fluid
+    particles only, since against a wall it is a shear stress of nu = alpha h c0 / 8,
+    300 times water's, whose boundary layer damps the waves (wall_shear "artificial")."""
 
     dx: float = 0.01
     depth: float = 0.27
@@ -55,9 +60,11 @@ class Params(Numerics):
     gauges: str = "2.0,4.0"
     velocity_gauge_x: float = 4.0
     velocity_gauge_z: float = 0.12
+    reflection_x: float = 4.0
     alpha: float | None = 0.01
     delta_form: str = "antuono"
-    dt: float | None = None
+    mu: float | None = 1.0e-3
+    wall_shear: str = "laminar"
     t_end: float = 20.0
     probe_interval: float = 0.01
     snapshot_interval: float = 1.0
@@ -77,7 +84,14 @@ class Params(Numerics):
         require(all(0 < x < self.flat_length for x in xs) and len(xs) >= 1, "gauges",
                 f"gauge positions {xs} must lie on the flat bed (0, {self.flat_length}) m")
         require(0 < self.velocity_gauge_z < self.depth, "velocity_gauge_z", "must be between bed and still water")
+        require(0 < self.reflection_x and self.reflection_x + 0.3 * wavelength(self.T, self.depth, self.g) < self.flat_length,
+                "reflection_x", f"the reflection array ({self.reflection_x} m + L/4) must lie on the flat bed")
         require(self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
+
+    def reflection_array(self, wavelength: float) -> list[float]:
+        """Gauges of the Mansard & Funke (1980) array (m): x, x + L/10, x + L/4 (their
+        x12 = L/10, L/6 < x13 < L/3 away from L/5 and 3L/10)."""
+        return [self.reflection_x, self.reflection_x + wavelength / 10, self.reflection_x + wavelength / 4]
 
     @property
     def gauge_positions(self) -> list[float]:
@@ -121,15 +135,17 @@ def build(p: Params) -> Scene:
                          group_centres={PISTON_GROUP: (0.0, 0.0)})
     motion = PrescribedMotion((0.0, 0.0), lambda t: (piston.position(t), piston.velocity(t), piston.acceleration(t)))
     probes = [WaveGauge(f"eta_x{x:g}", x, 0.0, top, 0.25 * dx) for x in p.gauge_positions]
+    probes += [WaveGauge(f"eta_r{n}", x, 0.0, top, 0.25 * dx)
+               for n, x in enumerate(p.reflection_array(piston.wavelength), start=1)]
     probes += [VelocityGauge(f"vel_x{p.velocity_gauge_x:g}", p.velocity_gauge_x, p.velocity_gauge_z),
                GroupForce("piston", PISTON_GROUP), MaxSpeed()]
     params = asdict(p) | {"c0": c0, "stroke_theory": piston.stroke, "wavelength_theory": piston.wavelength,
                           "madsen_e2": piston.second_order_amplitude}
-    dt = p.dt if p.dt is not None else PAPER_DT * p.dx / PAPER_DX
+    dt = p.time_step(PAPER_DT, PAPER_DX)
     params["dt_used"] = dt
     return Scene("wave_tank", solver, p.t_end, dt, params, probes, Schedule(interval=p.probe_interval),
                  Schedule(interval=p.snapshot_interval), snapshot_times=(p.snapshot_time,),
-                 participants={PISTON_GROUP: motion})
+                 participants={PISTON_GROUP: motion}, cfl=p.cfl)
 
 
 def steady_window(p: Params, piston: PistonMotion) -> tuple[float, float]:
@@ -147,6 +163,34 @@ def _harmonics(t, y, T, window):
 
 def _wrap(a: float) -> float:
     return float((a + math.pi) % (2 * math.pi) - math.pi)
+
+
+def _reflection(p: Params, piston: PistonMotion, stream, s: dict, window, tt) -> dict:
+    """Reflection of the beach by Mansard & Funke's three-gauge least squares, with the
+    stream function's wavenumber (the nonlinear waves travel with its celerity, 2.5 %
+    faster than linear theory's in the paper's case), and the incident first harmonic
+    against the stream function's; and, for comparison, Goda & Suzuki from the two
+    gauges of the issue, whose spacing (2 m = 1.03 L) is near-singular for this wave."""
+    out: dict = {}
+    t = s["time"]
+    xs = p.reflection_array(piston.wavelength)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", WaveTheoryWarning)
+        refl = reflection_from_array(t, [s[f"eta_r{n}"] for n in range(1, len(xs) + 1)], xs, p.T, k=stream.k,
+                                     window=window)
+        out["reflection_coefficient"] = refl.reflection_coefficient
+        out["reflection_method"] = (f"Mansard & Funke (1980) least squares, first harmonic, gauges x = "
+                                    f"{', '.join(f'{x:.3f}' for x in xs)} m, stream-function k = {stream.k:.4f} rad/m")
+        a1_stream = _harmonics(tt, np.asarray(stream.elevation(xs[0], tt)), p.T, None)[0][0]
+        out["incident_a1"] = float(refl.incident_amplitude[0])
+        out["incident_a1_err_stream"] = float(refl.incident_amplitude[0] / a1_stream - 1.0)
+        if len(p.gauge_positions) >= 2:
+            x1, x2 = p.gauge_positions[:2]
+            pair = reflection_from_array(t, [s[f"eta_x{x1:g}"], s[f"eta_x{x2:g}"]], [x1, x2], p.T, k=stream.k,
+                                         window=window)
+            out[f"reflection_coefficient_gauges_x{x1:g}_x{x2:g}"] = pair.reflection_coefficient
+    out["reflection_warnings"] = sorted({str(w.message) for w in caught})
+    return out
 
 
 def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
@@ -213,15 +257,8 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
                 out[f"{comp}1_amplitude"] = float(amp[0])
         curves(folder / f"velocity_{comp}.png", f"Wave tank: orbital velocity {comp} (paper Fig. 13)", "t (s)",
                f"{comp} (m/s)", vlines, xlim=(0, p.t_end))
-    if enough and len(p.gauge_positions) >= 2:
-        x1, x2 = p.gauge_positions[:2]
-        with warnings.catch_warnings(record=True) as refl_w:
-            warnings.simplefilter("always", WaveTheoryWarning)
-            refl = reflection_from_harmonics(t, s[f"eta_x{x1:g}"], s[f"eta_x{x2:g}"],
-                                             x2 - x1, p.T, p.depth, window, p.g)
-        out["reflection_coefficient"] = refl.reflection_coefficient
-        out["reflection_method"] = f"Goda & Suzuki (1976), first harmonic, gauges x = {x1:g} and {x2:g} m"
-        out["reflection_warnings"] = [str(w.message) for w in refl_w]
+    if enough:
+        out |= _reflection(p, piston, stream, s, window, tt)
     try:
         snap = read_snapshot(folder, p.snapshot_time)
         particles(folder / "velocity_snapshot.png", snap, "u", "Wave tank, horizontal velocity (paper Fig. 14)",
@@ -244,6 +281,7 @@ class FloatingBoxTankParams(Params):
     flat_length: float = 4.8
     beach_slope: float = 4.0
     gauges: str = "1.8,3.6"
+    reflection_x: float = 3.6
     velocity_gauge_x: float = 1.8
     velocity_gauge_z: float = 0.2
 

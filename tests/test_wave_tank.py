@@ -27,3 +27,48 @@ def test_piston_follows_the_wavemaker(tmp_path):
     # every piston particle sits at its rest place shifted by the piston position
     assert np.allclose(solid.pos[piston, 0] - solid.body_xy[piston, 0], expected, atol=1e-12)
     assert np.allclose(solid.vel[piston, 0], p.piston().velocity(scene.solver.t), atol=1e-12)
+
+
+def _theory_records(p: Params, reflected_fraction: float) -> tuple[dict, object, object]:
+    """Gauge records of the stream-function wave plus a free reflected first harmonic of
+    reflected_fraction of its first-harmonic amplitude, travelling towards the piston."""
+    import warnings
+
+    from wavemaker import WaveTheoryWarning, wave_for_piston
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", WaveTheoryWarning)
+        piston = p.piston()
+        stream = wave_for_piston(piston, "stream", order=p.theory_order)
+    t = np.arange(0.0, p.t_end, p.probe_interval)
+    one_period = np.linspace(0.0, p.T, 1001)[:-1]
+    a1 = 2 / one_period.size * abs(np.fft.rfft(np.asarray(stream.elevation(0.0, one_period)))[1])
+    omega = 2 * np.pi / p.T
+
+    def record(x):
+        return np.asarray(stream.elevation(x, t)) + reflected_fraction * a1 * np.cos(omega * t + stream.k * x + 0.7)
+
+    s = {"time": t}
+    s |= {f"eta_x{x:g}": record(x) for x in p.gauge_positions}
+    s |= {f"eta_r{n}": record(x) for n, x in enumerate(p.reflection_array(piston.wavelength), start=1)}
+    return s, piston, stream
+
+
+@pytest.mark.parametrize("kr", [0.0, 0.1])
+def test_reflection_analysis_recovers_theory(kr):
+    """The summary's reflection figures, fed the stream-function wave itself plus a known
+    reflected wave: the three-gauge array returns that Kr and the incident wave."""
+    from studies.wave_tank import _reflection, steady_window
+
+    p = Params()
+    s, piston, stream = _theory_records(p, kr)
+    window = steady_window(p, piston)
+    tt = np.linspace(window[0], window[1], 2000)
+    out = _reflection(p, piston, stream, s, window, tt)
+    print(f"Kr {out['reflection_coefficient']:.4f} (set {kr}), "
+          f"incident a1 err {out['incident_a1_err_stream']:.2e}, two gauges {out['reflection_coefficient_gauges_x2_x4']:.4f}")
+    assert out["reflection_coefficient"] == pytest.approx(kr, abs=2e-3)
+    assert abs(out["incident_a1_err_stream"]) < 2e-3
+    # the three-gauge array is well conditioned; the issue's two gauges (2 m = 1.03 L apart) are not
+    assert [w for w in out["reflection_warnings"] if "[2.0, 4.0]" not in w] == []
+    assert any("ill-conditioned" in w for w in out["reflection_warnings"])

@@ -6,10 +6,12 @@ import pytest
 
 from wavemaker import (
     WaveTheoryWarning,
+    reflection_from_array,
     reflection_from_harmonics,
     reflection_from_spectrum,
     resolvable,
     separate_waves,
+    separate_waves_array,
     wavenumber,
 )
 
@@ -104,3 +106,58 @@ def test_errors():
         reflection_from_spectrum(t, eta1, eta2, 0.2, D, band=(1.0, 0.5))
     with pytest.raises(ValueError, match="uniformly sampled"):
         reflection_from_spectrum(t ** 1.01, eta1, eta2, 0.2, D, band=(0.5, 1.0))
+
+
+def array_records(offsets, a_i, phi_i, a_r, phi_r, noise=0.0, duration=20 * T, dt=0.01, seed=0, k=K):
+    t = np.arange(0.0, duration - 1e-9, dt)
+    rng = np.random.default_rng(seed)
+    return t, [a_i * np.cos(OMEGA * t - k * x + phi_i) + a_r * np.cos(OMEGA * t + k * x + phi_r)
+               + noise * rng.standard_normal(t.size) for x in offsets]
+
+
+def test_array_least_squares_two_gauges_is_goda_suzuki():
+    rng = np.random.default_rng(2)
+    z = rng.standard_normal(2) + 1j * rng.standard_normal(2)
+    a_i, a_r, _ = separate_waves_array(z, [0.0, 0.37], 2.0)
+    incident, reflected = separate_waves(z[:1], z[1:], 2.0, 0.37)
+    assert a_i == pytest.approx(complex(incident[0]), abs=1e-12)
+    assert a_r == pytest.approx(complex(reflected[0]), abs=1e-12)
+
+
+def test_mansard_funke_three_gauges_recover_the_waves():
+    wavelength = 2 * np.pi / K
+    x = 4.0 + np.array([0.0, wavelength / 10, wavelength / 4])
+    t, etas = array_records(x - x[0], 0.045, 0.3, 0.006, 1.1, noise=0.002)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", WaveTheoryWarning)
+        r = reflection_from_array(t, etas, x, T, D, window=(T, 20 * T))
+    assert r.incident_amplitude[0] == pytest.approx(0.045, abs=3e-4)
+    assert r.reflected_amplitude[0] == pytest.approx(0.006, abs=3e-4)
+    assert r.reflection_coefficient == pytest.approx(0.006 / 0.045, abs=0.01)
+    assert np.angle(r.incident[0]) == pytest.approx(0.3, abs=0.02)
+
+
+def test_array_with_the_waves_own_wavenumber():
+    """Nonlinear waves travel with their own (longer) wavelength: separating them with
+    the linear k at gauges a wavelength apart invents reflection; with their k, none."""
+    k_wave = 0.975 * K  # a wave 2.5 % longer than linear theory's, as the paper's case
+    x = np.array([2.0, 2.0 + 0.2 * 2 * np.pi / K, 4.0])
+    t, etas = array_records(x - x[0], 0.045, 0.0, 0.0, 0.0, k=k_wave)
+    linear = reflection_from_harmonics(t, etas[0], etas[2], 2.0, T, D)
+    own = reflection_from_array(t, etas, x, T, k=k_wave)
+    assert own.reflection_coefficient < 1e-9
+    assert linear.reflection_coefficient > 0.1
+
+
+def test_array_warns_when_ill_conditioned_and_checks_input():
+    wavelength = 2 * np.pi / K
+    x = np.array([2.0, 2.0 + wavelength])  # a whole wavelength apart: singular
+    t, etas = array_records(x - x[0], 0.045, 0.0, 0.005, 0.0)
+    with pytest.warns(WaveTheoryWarning, match="ill-conditioned"):
+        reflection_from_array(t, etas, x + [0.0, 0.01], T, D)
+    with pytest.raises(ValueError, match="positions"):
+        reflection_from_array(t, etas, [2.0], T, D)
+    with pytest.raises(ValueError, match="positions"):
+        reflection_from_array(t, etas, [2.0, 1.0], T, D)
+    with pytest.raises(ValueError, match="depth"):
+        reflection_from_array(t, etas, x, T)

@@ -131,3 +131,57 @@ def reflection_from_spectrum(t: ArrayLike, eta1: ArrayLike, eta2: ArrayLike, spa
     kr = float(np.sqrt(np.sum(np.abs(reflected) ** 2) / np.sum(np.abs(incident) ** 2)))
     return Reflection(frequency=frequency[in_band][keep], incident=incident, reflected=reflected,
                       reflection_coefficient=kr)
+
+
+MANSARD_FUNKE_MAX_CONDITION = float(1.0 / np.tan(np.pi * GODA_SUZUKI_SPACING[0]))
+"""Largest condition number of the array's least-squares matrix accepted without a warning:
+that of two gauges at Goda & Suzuki's limit s/L = 0.05 (cot(pi s / L) = 6.31)."""
+
+
+def separate_waves_array(z: ArrayLike, offsets: ArrayLike, k: float
+                         ) -> tuple[complex, complex, float]:
+    """Incident and reflected complex amplitudes at the first gauge from the complex
+    amplitudes Z_p of N >= 2 gauges at ``offsets`` x_p - x_1 [m], by least squares
+    (Mansard & Funke 1980): Z_p = A_I exp(-i k x_p) + A_R exp(+i k x_p) + e_p, sum |e_p|^2
+    least.  Returns (A_I, A_R, condition number of the system); two gauges give
+    Goda & Suzuki's exact solution."""
+    z = np.asarray(z, dtype=complex).ravel()
+    x = np.asarray(offsets, dtype=float).ravel()
+    if z.size != x.size or z.size < 2:
+        raise ValueError(f"offsets: need one offset per gauge and at least 2 gauges, got {x.size} and {z.size}")
+    matrix = np.column_stack([np.exp(-1j * k * x), np.exp(1j * k * x)])
+    (a_i, a_r), *_ = np.linalg.lstsq(matrix, z, rcond=None)
+    return complex(a_i), complex(a_r), float(np.linalg.cond(matrix))
+
+
+def reflection_from_array(t: ArrayLike, etas: list[ArrayLike], positions: ArrayLike, period: float,
+                          depth: float | None = None, k: float | None = None,
+                          window: tuple[float, float] | None = None, g: float = GRAVITY) -> Reflection:
+    """Reflection of regular waves of period T [s] from the fitted first harmonics of
+    N >= 2 gauges at ``positions`` [m] (increasing away from the paddle), by the least
+    squares of Mansard & Funke (1980), "The measurement of incident and reflected spectra
+    using a least squares method", Proc. 17th ICCE, 154-172.  k [rad/m]: the waves'
+    wavenumber (for nonlinear waves the stream function's, whose celerity they travel
+    with); None: linear dispersion in ``depth``.  Warns (WaveTheoryWarning) when the
+    array is ill-conditioned for this k (Mansard & Funke: x12 = L/10, L/6 < x13 < L/3,
+    away from L/5 and 3L/10).  Amplitudes are referred to the first gauge."""
+    x = np.asarray(positions, dtype=float).ravel()
+    if len(etas) != x.size or x.size < 2:
+        raise ValueError(f"positions: need one position per record and at least 2 gauges, got {x.size} "
+                         f"and {len(etas)}")
+    if np.any(np.diff(x) <= 0):
+        raise ValueError(f"positions: must increase away from the paddle, got {x.tolist()}")
+    if k is None:
+        if depth is None:
+            raise ValueError("depth: needed for the linear wavenumber when k is not given")
+        k = float(wavenumber(period, depth, g))
+    k = positive("k", k, "wavenumber")
+    z = [harmonic_fit(t, eta, period, n_harmonics=2, window=window).complex_amplitudes[0] for eta in etas]
+    a_i, a_r, cond = separate_waves_array(z, x - x[0], k)
+    if cond > MANSARD_FUNKE_MAX_CONDITION:
+        warnings.warn(
+            f"gauge array {x.tolist()} m is ill-conditioned for L = {2 * np.pi / k:.4g} m (condition number "
+            f"{cond:.3g} > {MANSARD_FUNKE_MAX_CONDITION}): spacings near multiples of L/2 cannot tell the "
+            "incident from the reflected wave", WaveTheoryWarning, stacklevel=2)
+    return Reflection(frequency=np.array([1.0 / period]), incident=np.array([a_i]), reflected=np.array([a_r]),
+                      reflection_coefficient=float(abs(a_r) / abs(a_i)))
