@@ -77,15 +77,25 @@ def _guard_code(pos, u2, rho, rho0, i, lo_x, lo_z, hi_x, hi_z, rho_lo, rho_hi):
 
 
 @nb.njit(cache=True, parallel=True)
-def kick_and_guard(pos, vel, acc, rho, phase, rho0_t, dt, lo_x, lo_z, hi_x, hi_z, rho_lo, rho_hi, result):
-    """Eq. 16, then the run guard.  result = [max |u|, code, particle index]; code is
-    GUARD_OK or the failure of the first failing particle (found in a second, serial
-    sweep that only runs when something failed)."""
+def kick_and_guard(pos, vel, acc, rho, phase, rho0_t, dt, lo_x, lo_z, hi_x, hi_z, rho_lo, rho_hi, damping, result):
+    """Eq. 16, then the damping zone and the run guard.  result = [max |u|, code, particle
+    index]; code is GUARD_OK or the failure of the first failing particle (found in a
+    second, serial sweep that only runs when something failed).  ``damping`` None, or
+    (x0, x1, beta): beyond x0 the velocity is scaled by 1 - beta dt s^2 with
+    s = min((x - x0) / (x1 - x0), 1), the damping zone of Altomare et al. (2017), Coastal
+    Eng. 127, 37 (DualSPHysics' "damping", beta its redumax, 1/s)."""
     umax2 = 0.0
     nbad = 0
     for i in nb.prange(pos.shape[0]):
         vel[i, 0] += 0.5 * dt * acc[i, 0]
         vel[i, 1] += 0.5 * dt * acc[i, 1]
+        if damping is not None:
+            x0, x1, beta = damping
+            if pos[i, 0] > x0:
+                s = min((pos[i, 0] - x0) / (x1 - x0), 1.0)
+                f = max(1.0 - beta * dt * s * s, 0.0)
+                vel[i, 0] *= f
+                vel[i, 1] *= f
         u2 = vel[i, 0] * vel[i, 0] + vel[i, 1] * vel[i, 1]
         umax2 = max(umax2, u2)
         if _guard_code(pos, u2, rho[i], rho0_t[phase[i]], i, lo_x, lo_z, hi_x, hi_z, rho_lo, rho_hi) != GUARD_OK:

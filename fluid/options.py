@@ -24,7 +24,9 @@ class FluidOptions:
     (the artificial viscosity against the solid's velocity, as DualSPHysics, and the
     laminar term with Adami's no-slip ghost velocity where mu is set), "laminar"
     (no-slip through the laminar term alone: the physical wall shear, needs mu) or
-    "none" (free slip); skin: cell-size margin as
+    "none" (free slip); damping: None or (x0, x1, beta), a zone beyond x0 (m) where
+    the velocity is damped at up to beta (1/s), at full rate from x1 on (Altomare et
+    al. 2017; see integrator.kick_and_guard); skin: cell-size margin as
     a fraction of the kernel support; rho_band: sane density band, fraction
     of rho0; periodic_x: (x_lo, x_hi) of a domain periodic in x (m), or None.
     """
@@ -39,6 +41,7 @@ class FluidOptions:
     delta_form: str = "molteni"
     mu: tuple[float, ...] | None = None
     wall_shear: str = "artificial"
+    damping: tuple[float, float, float] | None = None
     skin: float = 0.1
     rho_band: tuple[float, float] = field(default=(0.8, 1.2))
     periodic_x: tuple[float, float] | None = None
@@ -62,6 +65,13 @@ class FluidOptions:
             raise ValueError(f"wall_shear: must be one of {WALL_SHEARS}, got {self.wall_shear!r}")
         if self.wall_shear == "laminar" and self.mu is None:
             raise ValueError("wall_shear: 'laminar' puts the no-slip in the laminar term, which needs mu")
+        if self.damping is not None:
+            if len(self.damping) != 3:
+                raise ValueError(f"damping: expected (x0, x1, beta), got {self.damping}")
+            x0, x1, beta = (float(v) for v in self.damping)
+            if not (math.isfinite(x0) and x1 > x0 and beta > 0 and math.isfinite(beta)):
+                raise ValueError(f"damping: need x1 > x0 and beta > 0 (1/s), got {self.damping}")
+            object.__setattr__(self, "damping", (x0, x1, beta))
         if self.mu is not None:
             if len(self.mu) != len(self.phases):
                 raise ValueError(f"mu: one viscosity per phase expected ({len(self.phases)}), got {len(self.mu)}")

@@ -361,7 +361,7 @@ class FluidSolver:
         self._momentum()  # eq. 4 at n + 1
         lo_b, hi_b = self.opt.rho_band
         kick_and_guard(f.pos, f.vel, f.acc, f.rho, f.phase, self.rho0_t, dt, self.domain_lo[0], self.domain_lo[1],
-                       self.domain_hi[0], self.domain_hi[1], lo_b, hi_b, self._guard)  # eq. 16
+                       self.domain_hi[0], self.domain_hi[1], lo_b, hi_b, self.opt.damping, self._guard)  # eq. 16
         code = int(self._guard[1])
         if code != GUARD_OK:
             self._fail(GUARD_MESSAGES[code], f, int(self._guard[2]))

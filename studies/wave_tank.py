@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -46,7 +46,11 @@ class Params(Numerics):
     The no-slip bed and beach are water's own (mu = 1e-3 Pa s through Adami's ghost
     velocity, wall_shear "laminar"); the artificial viscosity alpha acts between fluid
     particles only, since against a wall it is a shear stress of nu = alpha h c0 / 8,
-    300 times water's, whose boundary layer damps the waves (wall_shear "artificial")."""
+    300 times water's, whose boundary layer damps the waves (wall_shear "artificial").
+    Gauges at ``gauges``; a Mansard-Funke array from ``reflection_x`` for the beach's
+    reflection.  damping_start None: the paper's beach alone absorbs the waves; x (m):
+    a damping zone (FluidOptions.damping) from there to the beach's top, at up to
+    ``damping_beta`` (1/s)."""
 
     dx: float = 0.01
     depth: float = 0.27
@@ -61,6 +65,8 @@ class Params(Numerics):
     velocity_gauge_x: float = 4.0
     velocity_gauge_z: float = 0.12
     reflection_x: float = 4.0
+    damping_start: float | None = None
+    damping_beta: float = 10.0
     alpha: float | None = 0.01
     delta_form: str = "antuono"
     mu: float | None = 1.0e-3
@@ -84,6 +90,10 @@ class Params(Numerics):
         require(all(0 < x < self.flat_length for x in xs) and len(xs) >= 1, "gauges",
                 f"gauge positions {xs} must lie on the flat bed (0, {self.flat_length}) m")
         require(0 < self.velocity_gauge_z < self.depth, "velocity_gauge_z", "must be between bed and still water")
+        require(self.damping_start is None or self.flat_length / 2 < self.damping_start < float(self.bed[-1, 0]),
+                "damping_start", f"the damping zone must start beyond the tank's middle and before its end, "
+                f"got {self.damping_start} m")
+        require(self.damping_beta > 0, "damping_beta", f"must be positive (1/s), got {self.damping_beta}")
         require(0 < self.reflection_x and self.reflection_x + 0.3 * wavelength(self.T, self.depth, self.g) < self.flat_length,
                 "reflection_x", f"the reflection array ({self.reflection_x} m + L/4) must lie on the flat bed")
         require(self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
@@ -116,6 +126,8 @@ def build(p: Params) -> Scene:
         warnings.simplefilter("ignore", WaveTheoryWarning)
         piston = p.piston()
     opt = p.fluid_options(p.depth)
+    if p.damping_start is not None:  # over the beach, at full rate at its top end
+        opt = replace(opt, damping=(p.damping_start, float(p.bed[-1, 0]), p.damping_beta))
     eos = opt.phases[0]
     c0 = eos.c0
     dx = p.dx
@@ -174,6 +186,8 @@ def _reflection(p: Params, piston: PistonMotion, stream, s: dict, window, tt) ->
     out: dict = {}
     t = s["time"]
     xs = p.reflection_array(piston.wavelength)
+    if "eta_r1" not in s:
+        return {"reflection_coefficient": None, "reflection_method": "no reflection array in this run's probes"}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", WaveTheoryWarning)
         refl = reflection_from_array(t, [s[f"eta_r{n}"] for n in range(1, len(xs) + 1)], xs, p.T, k=stream.k,
