@@ -41,7 +41,9 @@ PAPER_DT = 1e-4
 class Params(Numerics):
     """Wave tank (lengths m, times s).  depth d, wave height H, period T, piston
     ``order`` 1 or 2 with a ramp of ``ramp_periods``; flat bed ``flat_length`` from the
-    piston, then a beach of slope 1:``beach_slope`` up to ``freeboard`` above still water.
+    piston, then a beach of slope 1:``beach_slope`` up to ``freeboard`` above still water
+    (0.5 m: with water's own wall shear the run-up climbs 0.3 m and more; at 0.3 m it
+    spilled over the beach's top at t = 19.4 s, dx = 0.01).
     The paper's dt is 1e-4 s at dx = 0.01 m (see Numerics for dt_mode).
     The no-slip bed and beach are water's own (mu = 1e-3 Pa s through Adami's ghost
     velocity, wall_shear "laminar"); the artificial viscosity alpha acts between fluid
@@ -60,7 +62,7 @@ class Params(Numerics):
     ramp_periods: float = 2.0
     flat_length: float = 6.0
     beach_slope: float = 5.0
-    freeboard: float = 0.3
+    freeboard: float = 0.5
     gauges: str = "2.0,4.0"
     velocity_gauge_x: float = 4.0
     velocity_gauge_z: float = 0.12

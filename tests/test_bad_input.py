@@ -14,10 +14,26 @@ from studies.runner import run_study
     ({"dx": "abc"}, "dx"),
     ({"dt": 1e-3, "dx": 0.01}, "dt"),
     ({"kernel": "gauss", "dx": 0.01}, "kernel"),
+    ({"dt_mode": "adaptive"}, "dt_mode"),
+    ({"cfl": 1.5}, "cfl"),
+    ({"wall_shear": "slippery"}, "wall_shear"),
+    ({"wall_shear": "laminar"}, "wall_shear"),  # laminar no-slip needs mu
 ])
 def test_dam_break_rejects(values, field, tmp_path):
     with pytest.raises((ParameterError, ValueError), match=field):
         run_study("dam_break", values, tmp_path, progress=False)
+    assert not (tmp_path / "run.h5").exists()
+
+
+@pytest.mark.parametrize("values,field", [
+    ({"damping_start": 1.0}, "damping_start"),
+    ({"damping_start": 7.0, "damping_beta": -1.0}, "damping_beta"),
+    ({"reflection_x": 5.8}, "reflection_x"),
+    ({"freeboard": 0.05}, "freeboard"),
+])
+def test_wave_tank_rejects(values, field, tmp_path):
+    with pytest.raises((ParameterError, ValueError), match=field):
+        run_study("wave_tank", values, tmp_path, progress=False)
     assert not (tmp_path / "run.h5").exists()
 
 
