@@ -296,6 +296,7 @@ class FloatingBoxTankParams(Params):
     T: float = 1.2
     flat_length: float = 4.8
     beach_slope: float = 4.0
+    freeboard: float = 0.8  # the run-up jet on 1:4 (3.5 m/s at dx = 0.01) spilled over 0.5 m
     gauges: str = "1.8,3.6"
     reflection_x: float = 3.6
     velocity_gauge_x: float = 1.8
