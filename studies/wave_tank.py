@@ -96,14 +96,16 @@ class Params(Numerics):
                 "damping_start", f"the damping zone must start beyond the tank's middle and before its end, "
                 f"got {self.damping_start} m")
         require(self.damping_beta > 0, "damping_beta", f"must be positive (1/s), got {self.damping_beta}")
-        require(0 < self.reflection_x and self.reflection_x + 0.3 * wavelength(self.T, self.depth, self.g) < self.flat_length,
-                "reflection_x", f"the reflection array ({self.reflection_x} m + L/4) must lie on the flat bed")
+        require(0 < self.reflection_x and self.reflection_array(wavelength(self.T, self.depth, self.g))[-1]
+                < self.flat_length, "reflection_x", f"the reflection array ({self.reflection_x} m + L/4) must lie "
+                f"on the flat bed (0, {self.flat_length}) m")
         require(self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
 
-    def reflection_array(self, wavelength: float) -> list[float]:
-        """Gauges of the Mansard & Funke (1980) array (m): x, x + L/10, x + L/4 (their
-        x12 = L/10, L/6 < x13 < L/3 away from L/5 and 3L/10)."""
-        return [self.reflection_x, self.reflection_x + wavelength / 10, self.reflection_x + wavelength / 4]
+    def reflection_array(self, wave_length: float) -> list[float]:
+        """Gauges of the Mansard & Funke (1980) array (m) for waves wave_length L long: x,
+        x + L/10, x + L/4 (their x12 = L/10, L/6 < x13 < L/3 away from L/5 and 3L/10)."""
+        x = self.reflection_x
+        return [x, x + wave_length / 10, x + wave_length / 4]
 
     @property
     def gauge_positions(self) -> list[float]:
@@ -185,11 +187,11 @@ def _reflection(p: Params, piston: PistonMotion, stream, s: dict, window, tt) ->
     faster than linear theory's in the paper's case), and the incident first harmonic
     against the stream function's; and, for comparison, Goda & Suzuki from the two
     gauges of the issue, whose spacing (2 m = 1.03 L) is near-singular for this wave."""
+    if "eta_r1" not in s:
+        return {"reflection_coefficient": None, "reflection_method": "no reflection array in this run's probes"}
     out: dict = {}
     t = s["time"]
     xs = p.reflection_array(piston.wavelength)
-    if "eta_r1" not in s:
-        return {"reflection_coefficient": None, "reflection_method": "no reflection array in this run's probes"}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", WaveTheoryWarning)
         refl = reflection_from_array(t, [s[f"eta_r{n}"] for n in range(1, len(xs) + 1)], xs, p.T, k=stream.k,

@@ -1,10 +1,14 @@
 """The wave tank's moving piston: it follows the wavemaker's motion, and at rest the
-fluid pushes on it with the hydrostatic force rho g d^2 / 2."""
+fluid pushes on it with the hydrostatic force rho g d^2 / 2; its reflection analysis
+recovers a known reflected wave."""
+import warnings
+
 import numpy as np
 import pytest
 
 from coupling import run_scene
-from studies.wave_tank import PISTON_GROUP, Params, build
+from studies.wave_tank import PISTON_GROUP, Params, _reflection, build, steady_window
+from wavemaker import WaveTheoryWarning, wave_for_piston
 
 
 def test_piston_at_rest_carries_hydrostatic_force():
@@ -32,10 +36,6 @@ def test_piston_follows_the_wavemaker(tmp_path):
 def _theory_records(p: Params, reflected_fraction: float) -> tuple[dict, object, object]:
     """Gauge records of the stream-function wave plus a free reflected first harmonic of
     reflected_fraction of its first-harmonic amplitude, travelling towards the piston."""
-    import warnings
-
-    from wavemaker import WaveTheoryWarning, wave_for_piston
-
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", WaveTheoryWarning)
         piston = p.piston()
@@ -58,8 +58,6 @@ def _theory_records(p: Params, reflected_fraction: float) -> tuple[dict, object,
 def test_reflection_analysis_recovers_theory(kr):
     """The summary's reflection figures, fed the stream-function wave itself plus a known
     reflected wave: the three-gauge array returns that Kr and the incident wave."""
-    from studies.wave_tank import _reflection, steady_window
-
     p = Params()
     s, piston, stream = _theory_records(p, kr)
     window = steady_window(p, piston)

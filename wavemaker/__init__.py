@@ -44,14 +44,15 @@ from .stokes import StokesWave
 from .stream_function import TRUNCATION_TOLERANCE, StreamFunctionWave
 
 __all__ = [
-    "FREE_HARMONIC_TOLERANCE", "GODA_SUZUKI_SPACING", "GRAVITY", "MANSARD_FUNKE_MAX_CONDITION", "MADSEN_MAX_URSELL", "MICHE_COEFFICIENT",
-    "STOKES2_MAX_HARMONIC_RATIO", "STOKES2_MAX_URSELL", "TRUNCATION_TOLERANCE",
+    "FREE_HARMONIC_TOLERANCE", "GODA_SUZUKI_SPACING", "GRAVITY", "MADSEN_MAX_URSELL",
+    "MANSARD_FUNKE_MAX_CONDITION", "MICHE_COEFFICIENT", "STOKES2_MAX_HARMONIC_RATIO", "STOKES2_MAX_URSELL", "TRUNCATION_TOLERANCE",
     "GaugeRecord", "HarmonicFit", "PistonMotion", "Reflection", "StokesWave", "StreamFunctionWave",
     "WaveRegime", "WaveTheoryWarning", "ZeroCrossingWaves",
     "arrival_time", "check_breaking", "check_free_second_harmonic", "check_madsen", "check_stokes2",
     "free_second_harmonic_amplitude", "group_velocity", "harmonic_fit", "height_from_stroke",
     "madsen_amplitude", "period_from_wavenumber", "piston_transfer", "quintic_ramp",
     "reflection_from_array", "reflection_from_harmonics", "reflection_from_spectrum", "resolvable",
-    "select_window", "separate_waves", "separate_waves_array", "stokes2_amplitude", "stroke_from_height", "theoretical_gauge", "wave_for_piston",
+    "select_window", "separate_waves", "separate_waves_array", "stokes2_amplitude", "stroke_from_height",
+    "theoretical_gauge", "wave_for_piston",
     "wave_regime", "wavelength", "wavenumber",
 ]
