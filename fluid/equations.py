@@ -255,7 +255,7 @@ def wall_pass(
 def momentum_pass(
     fpos, fvel, frho, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, sghost, srho, spvol2, smass, fs, fsn,
-    h, cubic, gx, gz, c0_t, alpha, mu_t, wall_av, wall_lam, period, acc_out,
+    h, cubic, gx, gz, c0_t, alpha, mu_t, wall_lam, period, acc_out,
 ):
     """Eq. 4 for fluid i over fluid and solid j:
 
@@ -264,10 +264,12 @@ def momentum_pass(
           + sum m_j (mu_i + mu_j) r_ij.grad_i W_ij / (rho_i rho_j (r^2 + eta^2)) u_ij
                                                                      (Morris et al. 1997)
           + g.
-    With solid neighbours the artificial viscosity (only where ``wall_av``) uses the
-    solid's own velocity (as DualSPHysics does) and the laminar term (only where
-    ``wall_lam``) the ghost velocity of Adami (2012) for no-slip; with neither the
-    walls are free-slip.
+    Solid neighbours take part in the pressure term (Adami walls, eq. 8) and, only
+    where ``wall_lam``, in the laminar term with the ghost velocity of Adami (2012) for
+    no-slip with the fluid's own viscosity; otherwise the walls are free-slip.  The
+    artificial viscosity acts between fluid particles only: against a wall lattice it
+    is a tangential drag of nu ~ alpha h c0 / 8 (hundreds of times water's) on a
+    sliding particle, which slows a surge front and stops a run-up jet (issue 11).
     ``alpha`` None: no artificial viscosity; ``mu_t`` None: no laminar viscosity.
     """
     supp2 = 4.0 * h * h
@@ -314,11 +316,6 @@ def momentum_pass(
                 continue
             f = kernel_f(np.sqrt(r2) / h, h, cubic)
             s = -(pvi + spvol2[j]) / mi
-            if alpha is not None and wall_av is not None:
-                ur = (ui - svel[j, 0]) * dx + (wi - svel[j, 1]) * dz
-                if ur < 0.0:
-                    mu_ij = h * ur / (r2 + eta2)
-                    s += smass[j] * alpha * ci * mu_ij / (0.5 * (rhoi + srho[j]))
             ax += s * f * dx
             az += s * f * dz
             if mu_t is not None and wall_lam is not None:
@@ -333,7 +330,7 @@ def momentum_pass(
 def solid_force_pass(
     spos, svel, sghost, srho, spvol2, smass, sgroup, sf, sfn,
     fpos, fvel, frho, fpvol2, fmass, fphase,
-    h, cubic, c0_t, alpha, mu_t, wall_av, wall_lam, period, force_out,
+    h, cubic, mu_t, wall_lam, period, force_out,
 ):
     """Force (N/m) of the fluid on each solid particle of a group (group >= 0): minus the
     solid's pair terms in momentum_pass, so that action equals reaction exactly."""
@@ -359,11 +356,6 @@ def solid_force_pass(
             f = kernel_f(np.sqrt(r2) / h, h, cubic)
             mi = fmass[i]
             s = fpvol2[i] + pvw  # = -m_i * (pressure coefficient of a_i)
-            if alpha is not None and wall_av is not None:
-                ur = (fvel[i, 0] - svel[k, 0]) * dx + (fvel[i, 1] - svel[k, 1]) * dz
-                if ur < 0.0:
-                    mu_ij = h * ur / (r2 + eta2)
-                    s -= mi * smass[k] * alpha * c0_t[fphase[i]] * mu_ij / (0.5 * (frho[i] + srho[k]))
             fx += s * f * dx
             fz += s * f * dz
             if mu_t is not None and wall_lam is not None:

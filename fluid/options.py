@@ -8,7 +8,7 @@ from .eos import PhaseEOS
 from .kernels import KERNELS, SUPPORT_FACTOR
 
 DELTA_FORMS = ("molteni", "antuono")
-WALL_SHEARS = ("artificial", "laminar", "none")
+WALL_SHEARS = ("none", "laminar")
 
 
 @dataclass(frozen=True)
@@ -20,11 +20,10 @@ class FluidOptions:
     artificial viscosity (eq. 5) or None; delta: density-diffusion coefficient
     (eq. 3, typically 0.1) or None, in the ``delta_form`` of Molteni &
     Colagrossi (2009) or Antuono et al. (2012); mu: dynamic viscosity per phase
-    (Pa s) or None; wall_shear: how solids act on the fluid's shear, "artificial"
-    (the artificial viscosity against the solid's velocity, as DualSPHysics, and the
-    laminar term with Adami's no-slip ghost velocity where mu is set), "laminar"
-    (no-slip through the laminar term alone: the physical wall shear, needs mu) or
-    "none" (free slip); damping: None or (x0, x1, beta), a zone beyond x0 (m) where
+    (Pa s) or None; wall_shear: how solids act on the fluid's shear, "none" (free
+    slip) or "laminar" (no-slip through the laminar term with Adami's ghost velocity
+    and the fluid's own viscosity: the physical wall shear, needs mu).  The artificial
+    viscosity never acts against solids (see equations.momentum_pass); damping: None or (x0, x1, beta), a zone beyond x0 (m) where
     the velocity is damped at up to beta (1/s), at full rate from x1 on (Altomare et
     al. 2017; see integrator.kick_and_guard); skin: cell-size margin as
     a fraction of the kernel support; rho_band: sane density band, fraction
@@ -40,7 +39,7 @@ class FluidOptions:
     delta: float | None = None
     delta_form: str = "molteni"
     mu: tuple[float, ...] | None = None
-    wall_shear: str = "artificial"
+    wall_shear: str = "none"
     damping: tuple[float, float, float] | None = None
     skin: float = 0.1
     rho_band: tuple[float, float] = field(default=(0.8, 1.2))
@@ -61,6 +60,10 @@ class FluidOptions:
             raise ValueError(f"delta: must be >= 0, got {self.delta}")
         if self.delta_form not in DELTA_FORMS:
             raise ValueError(f"delta_form: must be one of {DELTA_FORMS}, got {self.delta_form!r}")
+        if self.wall_shear == "artificial":
+            raise ValueError("wall_shear: 'artificial' was removed: against a wall the artificial viscosity is a "
+                             "tangential drag hundreds of times water's; use 'none' (free slip) or 'laminar' "
+                             "(no-slip with mu)")
         if self.wall_shear not in WALL_SHEARS:
             raise ValueError(f"wall_shear: must be one of {WALL_SHEARS}, got {self.wall_shear!r}")
         if self.wall_shear == "laminar" and self.mu is None:

@@ -206,7 +206,6 @@ class FluidSolver:
         self.cubic = cubic_flag(options.kernel)
         self.alpha = options.alpha
         self.delta = options.delta
-        self.wall_av = 1 if options.wall_shear == "artificial" else None
         self.wall_lam = None if options.wall_shear == "none" else 1
         self.gx, self.gz = (float(options.gravity[0]), float(options.gravity[1]))
 
@@ -304,7 +303,7 @@ class FluidSolver:
         momentum_pass(
             f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.count,
             s.pos, s.vel, self.solid_ghost, s.rho, s.pvol2, s.mass, nb_.fs.index, nb_.fs.count,
-            self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.mu_t, self.wall_av, self.wall_lam, self.period,
+            self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.mu_t, self.wall_lam, self.period,
             f.acc,
         )
 
@@ -315,7 +314,7 @@ class FluidSolver:
         solid_force_pass(
             s.pos, s.vel, self.solid_ghost, s.rho, s.pvol2, s.mass, s.group, nb_.sf.index, nb_.sf.count,
             f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase,
-            self.opt.h, self.cubic, self.c0_t, self.alpha, self.mu_t, self.wall_av, self.wall_lam, self.period, self.solid_force,
+            self.opt.h, self.cubic, self.mu_t, self.wall_lam, self.period, self.solid_force,
         )
         reduce_group_forces(s.pos, s.group, self.solid_force, self._table[:, 1:3], self.group_force)
 

@@ -25,7 +25,7 @@ class Numerics:
     delta: float | None = 0.1
     delta_form: str = "molteni"
     c0_factor: float = 10.0
-    wall_shear: str = "artificial"
+    wall_shear: str = "none"
     mu: float | None = None
     g: float = 9.81
     dt: float | None = None

@@ -53,8 +53,8 @@ class Params(Numerics):
     The paper's dt is 1e-4 s at dx = 0.01 m (see Numerics for dt_mode).
     The no-slip bed and beach are water's own (mu = 1e-3 Pa s through Adami's ghost
     velocity, wall_shear "laminar"); the artificial viscosity alpha acts between fluid
-    particles only, since against a wall it is a shear stress of nu = alpha h c0 / 8,
-    300 times water's, whose boundary layer damps the waves (wall_shear "artificial").
+    particles only (against a wall it would be a shear stress of nu = alpha h c0 / 8,
+    300 times water's, whose boundary layer damped the waves).
     Gauges at ``gauges``; a Mansard-Funke array from ``reflection_x`` for the beach's
     reflection; a line of gauges ``envelope_spacing`` apart along the flat bed (0: none)
     for the first harmonic's envelope, which splits the error into generation and decay.

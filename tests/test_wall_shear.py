@@ -54,15 +54,12 @@ def test_laminar_wall_shear_leaves_artificial_viscosity_to_the_fluid():
     nu, t_end = 1e-6, 0.2
     with_alpha = _stream_over_wall("laminar", alpha=0.05, nu=nu)
     without = _stream_over_wall("laminar", alpha=None, nu=nu)
-    artificial = _stream_over_wall("artificial", alpha=0.05, nu=nu)
-    for s in (with_alpha, without, artificial):
+    for s in (with_alpha, without):
         _run(s, t_end)
-    loss = [U - float(s.fluid.vel[:, 0].mean()) for s in (with_alpha, without, artificial)]
-    print(f"momentum loss / U: laminar+alpha {loss[0] / U:.2e}, laminar {loss[1] / U:.2e}, "
-          f"artificial {loss[2] / U:.2e}")
+    loss = [U - float(s.fluid.vel[:, 0].mean()) for s in (with_alpha, without)]
+    print(f"momentum loss / U: laminar+alpha {loss[0] / U:.2e}, laminar {loss[1] / U:.2e}")
     assert loss[1] > 0
     assert loss[0] == pytest.approx(loss[1], rel=0.05)
-    assert loss[2] > 3 * loss[1]  # artificial viscosity against the wall: a larger drag (5x here)
 
 
 def test_free_slip_exerts_no_shear():
@@ -84,3 +81,5 @@ def test_laminar_wall_shear_needs_a_viscosity():
         FluidOptions(dx=DX, phases=(PhaseEOS(RHO, 1.0),), wall_shear="laminar")
     with pytest.raises(ValueError, match="wall_shear"):
         FluidOptions(dx=DX, phases=(PhaseEOS(RHO, 1.0),), wall_shear="slip")
+    with pytest.raises(ValueError, match="wall_shear: 'artificial' was removed"):
+        FluidOptions(dx=DX, phases=(PhaseEOS(RHO, 1.0),), wall_shear="artificial")
