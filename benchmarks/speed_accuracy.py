@@ -27,7 +27,8 @@ FIGURES = {
     "wave_tank_fb": ["wave_height_err_x1.8", "wave_height_err_x3.6", "period_err_x1.8", "period_err_x3.6",
                      "a1_generated_err_stream", "a1_decay_per_m", "a1_err_stream_x3.6", "incident_a1_err_stream",
                      "reflection_coefficient"],
-    "dam_break": ["p1_first_peak", "p1_plateau_mean", "p1_second_peak", "p1_rms_vs_experiment"],
+    "dam_break": ["front_arrival_t", "p1_rms_vs_decourcy", "p2_rms_vs_decourcy", "p3_rms_vs_decourcy",
+                  "p4_rms_vs_decourcy", "p4_first_peak", "p4_rms_vs_buchner", "p4_noise_rms"],
     "dam_break_front": ["front_rms_rel_err"],
     "hydrostatic": ["p_bottom_rel_err", "max_u_over_sqrt_gd"],
 }

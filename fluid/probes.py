@@ -100,6 +100,41 @@ class PressureProbe(_PointProbe):
 
 
 @dataclass
+class WallSensor:
+    """Pressure (Pa) of a sensor on a wall: the mean over its face, a vertical segment
+    ``height`` (m) tall centred at (x, z), of the Shepard-weighted pressure of eq. 8 at
+    ``n_points`` evenly spaced points (as a transducer averages over its membrane).  A
+    point with no fluid in its kernel support reads 0 (dry: atmospheric)."""
+
+    name: str
+    x: float
+    z: float
+    height: float
+    n_points: int = 5
+
+    def __post_init__(self) -> None:
+        if not (self.height >= 0 and self.n_points >= 1):
+            raise ValueError(f"{self.name}: need height >= 0 and n_points >= 1")
+        half = 0.5 * self.height
+        self._zs = np.linspace(self.z - half, self.z + half, self.n_points) if self.n_points > 1 else np.array([self.z])
+        self._out = np.zeros(5)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return (self.name,)
+
+    def sample(self, solver) -> tuple[float, ...]:
+        f, g = solver.fluid, solver.grid
+        total = 0.0
+        for z in self._zs:
+            point_sums(self.x, z, f.pos, f.vel, f.rho, f.p, f.mass, solver.fcells.start, g.x0, g.z0, g.size,
+                       g.ncx, g.ncz, solver.opt.h, solver.cubic, solver.gx, solver.gz, self._out)
+            if self._out[0] > 0:
+                total += self._out[1] / self._out[0]
+        return (total / self._zs.size,)
+
+
+@dataclass
 class WaveGauge:
     """Free-surface elevation (m) on the vertical line x: the highest z where the
     kernel sum of fluid volume crosses 0.5 (as DualSPHysics' gauges), linearly

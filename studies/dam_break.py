@@ -1,9 +1,15 @@
 """The paper's dam break (Fig. 2, section 3.1), one phase: a water column H high
 and L long released in a closed tank; pressure on the right wall against the
-Buchner (2002) experiment in P/(rho g H) vs t sqrt(g/H).
+De Courcy et al. (2024) delta-SPH curves at four sensors and the Buchner (2002)
+experiment, in P/(rho g H) vs t* = t sqrt(g/H).
 
-The reference is for H = 0.6 m; Froude scaling maps it onto the paper's
-H = 0.3 m (studies/reference_data/dam_break/README.md).
+The references are for H = 0.6 m (Buchner) and in nondimensional form (De Courcy);
+Froude scaling maps them onto the paper's H = 0.3 m (../shared/reference-data/dam_break/).
+Both reference tanks are 5.366 H long (the paper's 1.6 m rounds it); De Courcy's is
+6.7 H high, so the run-up jet never reaches its lid: that is the default here, and
+``tank_height=0.6`` is the paper's lidded tank (2 H).  The walls are free-slip
+(wall_shear "none"), as De Courcy's; the laminar no-slip of water (mu = 1e-3) can be
+set and changes the figures by less than the references' spread (see the README).
 """
 from __future__ import annotations
 
@@ -15,13 +21,15 @@ import numpy as np
 
 from coupling import RunResult, Scene, Schedule
 from coupling.output import read_series, read_snapshot
-from fluid.probes import MaxSpeed, PressureProbe, SurgeFront
+from fluid.probes import MaxSpeed, SurgeFront, WallSensor
 
 from .params import require
 from .plots import curves, particles
 from .numerics import Numerics
+from .pressure_analysis import (NOISE_CUTOFF, RMS_WINDOW, dominant_period, first_peak, front_arrival, noise_rms,
+                                rms_against, smoothed)
 from .registry import Study
-from .tank import moving_average, water_in_box
+from .tank import water_in_box
 
 REF = Path(__file__).parent / "reference_data" / "dam_break"
 PAPER_DX = 0.0025
@@ -29,31 +37,55 @@ PAPER_DT = 5e-5
 SNAPSHOT_TSTAR = 6.4
 
 
+DECOURCY_SENSORS = (0.010, 0.050, 0.100, 0.2667)  # heights / H of P1..P4 (Lobovsky et al. 2014's sensors 1-4)
+SENSOR_HEIGHT = 0.014  # / H: the sensors' face
+BUCHNER_SENSORS = {"p4": ("buchner2002_exp_pressure_P1.csv", 0.2667), "p_upper": ("buchner2002_exp_pressure_P2.csv", 0.9733)}
+SOURCE_DECOURCY = "De Courcy et al. (2024), delta-SPH, H/dp = 400, free slip"
+SOURCE_BUCHNER = "Buchner (2002) experiment, via Marrone et al. (2011)"
+
+
 @dataclass
 class Params(Numerics):
-    """Dam break.  Lengths in m; the paper's dt is 5e-5 s at dx = 0.0025 (see Numerics
-    for dt_mode); t_end None: 8 sqrt(H/g);
-    ``smoothing``: width in t sqrt(g/H) of the running mean the figures are taken from."""
+    """Dam break.  Lengths in m; tank_length None: 5.366 H (Buchner's and De Courcy's
+    tank); tank_height None: 6.7 H, De Courcy's tank, whose lid the run-up never reaches
+    (0.6 m is the paper's lidded tank); the paper's dt is 5e-5 s at dx = 0.0025 (see
+    Numerics for dt_mode); t_end None: 8 sqrt(H/g); probes every ``probe_interval`` t*;
+    ``smoothing``: width in t* of the running mean the peak figures are taken from
+    (after a running median over 0.01 t* that removes contact spikes)."""
 
     dx: float = PAPER_DX
     H: float = 0.3
     L: float = 0.6
-    tank_length: float = 1.6
-    tank_height: float = 0.6
+    tank_length: float | None = None
+    tank_height: float | None = None
     wall_layers: int = 3
     t_end: float | None = None
+    probe_interval: float = 0.002
     snapshot_interval: float = 0.05
     smoothing: float = 0.05
 
     def __post_init__(self) -> None:
         super().__post_init__()
         require(self.H > 0 and self.L > 0, "H", "the water column needs positive H and L")
-        require(self.L <= self.tank_length, "L", f"water ({self.L} m long) outside the tank ({self.tank_length} m)")
-        require(self.H <= self.tank_height, "H", f"water ({self.H} m high) outside the tank ({self.tank_height} m)")
+        require(self.L <= self.tank, "L", f"water ({self.L} m long) outside the tank ({self.tank} m)")
+        require(self.H <= self.height, "H", f"water ({self.H} m high) outside the tank ({self.height} m)")
         require(self.dx <= self.H / 10, "dx", f"{self.dx} m is too coarse for H = {self.H} m (need dx <= H/10)")
         require(self.wall_layers >= 3, "wall_layers", "need at least 3 layers to fill the kernel support (h = 1.5 dx)")
         require(self.t_end is None or self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
         require(self.snapshot_interval > 0, "snapshot_interval", "must be positive")
+        require(0 < self.probe_interval <= 0.01, "probe_interval",
+                f"must be in (0, 0.01] t* (the rms reads the record every 0.01 t*), got {self.probe_interval}")
+        require(self.smoothing > 0, "smoothing", f"must be positive (t*), got {self.smoothing}")
+
+    @property
+    def tank(self) -> float:
+        """Tank length (m)."""
+        return self.tank_length if self.tank_length is not None else 5.366 * self.H
+
+    @property
+    def height(self) -> float:
+        """Tank height (m), up to the lid."""
+        return self.tank_height if self.tank_height is not None else 6.7 * self.H
 
     @property
     def time_scale(self) -> float:
@@ -72,17 +104,17 @@ class Params(Numerics):
 def build(p: Params) -> Scene:
     opt = p.fluid_options(p.H)
     c0 = opt.c_max
-    solver = water_in_box(opt, (0.0, 0.0, p.L, p.H), (p.tank_length, p.tank_height), p.wall_layers,
+    solver = water_in_box(opt, (0.0, 0.0, p.L, p.H), (p.tank, p.height), p.wall_layers,
                           closed_top=True, still_level=p.H)
-    probes = [
-        PressureProbe("p1", p.tank_length, 0.2667 * p.H),
-        PressureProbe("p2", p.tank_length, 0.9733 * p.H),
-        SurgeFront("front", 2.0 * p.dx),
-        MaxSpeed(),
-    ]
-    params = asdict(p) | {"c0": c0, "dt_used": p.step, "t_end_used": p.run_time,
-                          "mach": math.sqrt(2 * p.g * p.H) / c0}
-    return Scene("dam_break", solver, p.run_time, p.step, params, probes, Schedule(steps=1),
+    face = SENSOR_HEIGHT * p.H
+    n_face = max(3, int(math.ceil(face / (0.25 * p.dx))) + 1)  # points no more than dx/4 apart
+    probes = [WallSensor(f"p{k}", p.tank, z * p.H, face, n_face) for k, z in enumerate(DECOURCY_SENSORS, start=1)]
+    probes += [WallSensor("p_upper", p.tank, BUCHNER_SENSORS["p_upper"][1] * p.H, face, n_face),
+               SurgeFront("front", 2.0 * p.dx), MaxSpeed()]
+    params = asdict(p) | {"c0": c0, "dt_used": p.step, "t_end_used": p.run_time, "tank_length_used": p.tank,
+                          "tank_height_used": p.height, "mach": math.sqrt(2 * p.g * p.H) / c0}
+    return Scene("dam_break", solver, p.run_time, p.step, params, probes,
+                 Schedule(interval=p.probe_interval * p.time_scale),
                  Schedule(interval=p.snapshot_interval), snapshot_times=(SNAPSHOT_TSTAR * p.time_scale,), cfl=p.cfl)
 
 
@@ -92,27 +124,29 @@ def load_reference(name: str) -> np.ndarray:
     return np.loadtxt(lines[1:], delimiter=",", ndmin=2)
 
 
-def pressure_figures(tstar: np.ndarray, pstar: np.ndarray, exp: np.ndarray) -> dict:
-    """First peak, plateau, second peak and rms difference from the experiment (P1)."""
+def pressure_figures(tstar: np.ndarray, pstar: np.ndarray, t_arrival: float, smoothing: float, exp: np.ndarray,
+                     key: str) -> dict:
+    """First peak (see pressure_analysis.first_peak), plateau and second peak of the
+    smoothed signal, and the rms difference from the experiment (unfiltered, every 0.01 t*)."""
+    s = smoothed(tstar, pstar, smoothing)
+
     def peak(lo, hi):
-        m = (tstar >= lo) & (tstar <= hi) & np.isfinite(pstar)
+        m = (tstar >= lo) & (tstar <= hi)
         if not m.any():
             return float("nan"), float("nan")
-        k = np.argmax(np.where(m, pstar, -np.inf))
-        return float(pstar[k]), float(tstar[k])
+        k = np.argmax(np.where(m, s, -np.inf))
+        return float(s[k]), float(tstar[k])
 
-    first, first_t = peak(2.0, 3.3)
+    first, first_t = first_peak(tstar, pstar, t_arrival if np.isfinite(t_arrival) else 2.0, smoothing)
     second, second_t = peak(5.5, 7.0)
     plateau = (tstar >= 3.3) & (tstar <= 5.0)
-    window = (exp[:, 0] >= 2.0) & (exp[:, 0] <= 7.0) & (exp[:, 0] <= tstar[-1])
-    sim = np.interp(exp[window, 0], tstar, pstar)
     return {
-        "p1_first_peak": first,
-        "p1_first_peak_t": first_t,
-        "p1_plateau_mean": float(np.nanmean(pstar[plateau])) if plateau.any() else float("nan"),
-        "p1_second_peak": second,
-        "p1_second_peak_t": second_t,
-        "p1_rms_vs_experiment": float(np.sqrt(np.nanmean((sim - exp[window, 1]) ** 2))) if window.any() else float("nan"),
+        f"{key}_first_peak": first,
+        f"{key}_first_peak_t": first_t,
+        f"{key}_plateau_mean": float(np.mean(s[plateau])) if plateau.any() else float("nan"),
+        f"{key}_second_peak": second,
+        f"{key}_second_peak_t": second_t,
+        f"{key}_rms_vs_buchner": rms_against(tstar, pstar, exp),
     }
 
 
@@ -120,26 +154,51 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
     s = read_series(folder)
     ts = s["time"] / p.time_scale
     scale = 1000.0 * p.g * p.H
-    p1 = moving_average(ts, s["p1"] / scale, p.smoothing)
-    p2 = moving_average(ts, s["p2"] / scale, p.smoothing)
-    exp1 = load_reference("buchner2002_exp_pressure_P1.csv")
-    exp2 = load_reference("buchner2002_exp_pressure_P2.csv")
-    src = "Buchner (2002) experiment, via Marrone et al. (2011)"
-    curves(folder / "pressure_p1.png", f"Dam break, P1 on the right wall (z = 0.2667 H), dx = {p.dx} m",
+    t_arr = front_arrival(ts, s["front"], p.tank, p.dx)
+    figures: dict = {"front_arrival_t": t_arr, "front_arrival_definition":
+                     "first t* at which a particle within 2 dx of the bed comes within dx of the right wall's face",
+                     "rms_definition": (f"rms of P/(rho g H) - reference over t* in {list(RMS_WINDOW)}, the probe "
+                                        "read unfiltered every 0.01 t*, the reference interpolated linearly (0 "
+                                        "before its first point)"),
+                     "sensors": f"faces {SENSOR_HEIGHT} H tall on the right wall, centred at "
+                                f"{', '.join(f'{z:g}' for z in DECOURCY_SENSORS)} H (P1..P4) and "
+                                f"{BUCHNER_SENSORS['p_upper'][1]} H (upper Buchner sensor)",
+                     "tank": f"{p.tank:.4g} m x {p.height:.4g} m (lid at {p.height / p.H:.3g} H)"}
+    for k in range(1, 5):
+        ps = s[f"p{k}"] / scale
+        ref = load_reference(f"decourcy2024_dsph_pressure_P{k}.csv")
+        figures[f"p{k}_rms_vs_decourcy"] = rms_against(ts, ps, ref)
+        curves(folder / f"pressure_p{k}.png",
+               f"Dam break, P{k} on the right wall (z = {DECOURCY_SENSORS[k - 1]:g} H), dx = {p.dx} m",
+               "t sqrt(g/H)", "P / (rho g H)",
+               [{"x": ts, "y": ps, "label": "SPH, raw", "color": "0.6", "lw": 0.6},
+                {"x": ts, "y": smoothed(ts, ps, p.smoothing), "label": f"SPH, smoothed over {p.smoothing} t*",
+                 "color": "C0"},
+                {"x": ref[:, 0], "y": ref[:, 1], "label": SOURCE_DECOURCY, "color": "k", "style": "--"}]
+               + ([{"x": load_reference(BUCHNER_SENSORS["p4"][0])[:, 0],
+                    "y": load_reference(BUCHNER_SENSORS["p4"][0])[:, 1], "label": SOURCE_BUCHNER + ", 0.2667 H",
+                    "style": "o"}] if k == 4 else []),
+               xlim=(0, ts[-1]), ylim=(-0.3, 2.0 if k < 4 else 1.6))
+    p4 = s["p4"] / scale
+    figures |= pressure_figures(ts, p4, t_arr, p.smoothing, load_reference(BUCHNER_SENSORS["p4"][0]), "p4")
+    up = s["p_upper"] / scale
+    exp_up = load_reference(BUCHNER_SENSORS["p_upper"][0])
+    figures["p_upper_rms_vs_buchner"] = rms_against(ts, up, exp_up)
+    curves(folder / "pressure_upper.png", f"Dam break, upper sensor (z = 0.9733 H), dx = {p.dx} m",
            "t sqrt(g/H)", "P / (rho g H)",
-           [{"x": ts, "y": s["p1"] / scale, "label": "SPH, raw", "color": "0.75", "lw": 0.6},
-            {"x": ts, "y": p1, "label": f"SPH, running mean over {p.smoothing} t*", "color": "C0"},
-            {"x": exp1[:, 0], "y": exp1[:, 1], "label": src, "style": "o"}], xlim=(0, ts[-1]), ylim=(-0.2, 1.6))
-    curves(folder / "pressure_p2.png", f"Dam break, P2 on the right wall (z = 0.9733 H), dx = {p.dx} m",
-           "t sqrt(g/H)", "P / (rho g H)",
-           [{"x": ts, "y": p2, "label": f"SPH, running mean over {p.smoothing} t*", "color": "C0"},
-            {"x": exp2[:, 0], "y": exp2[:, 1], "label": src, "style": "o"}], xlim=(0, ts[-1]), ylim=(-0.2, 1.0))
-    figures = pressure_figures(ts, p1, exp1)
+           [{"x": ts, "y": smoothed(ts, up, p.smoothing), "label": f"SPH, smoothed over {p.smoothing} t*",
+             "color": "C0"},
+            {"x": exp_up[:, 0], "y": exp_up[:, 1], "label": SOURCE_BUCHNER, "style": "o"}],
+           xlim=(0, ts[-1]), ylim=(-0.2, 1.0))
+    figures["p4_noise_rms"] = noise_rms(ts, p4)
+    figures["p4_noise_period"] = dominant_period(ts, p4)
+    figures["noise_definition"] = (f"rms over t* in {list(RMS_WINDOW)} of P4 high-passed at {NOISE_CUTOFF:g}/t* "
+                                   "(4th-order Butterworth, zero phase); period of its strongest spectral peak")
     try:
         snap = read_snapshot(folder, SNAPSHOT_TSTAR * p.time_scale)
         particles(folder / "snapshot_tstar_6.4.png", snap, "p",
                   f"Dam break (one phase), t sqrt(g/H) = {snap['time'] / p.time_scale:.2f}", "P / (rho g H)",
-                  p.dx, scale=scale, vmin=0.0, vmax=1.2)
+                  p.dx, scale=scale, vmin=0.0, vmax=1.2, ylim=(-0.05, min(p.height, 3 * p.H)))
     except ValueError:
         pass
     u_max = float(np.nanmax(s["u_max"]))
@@ -150,5 +209,5 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
     return figures
 
 
-STUDY = Study("dam_break", "the paper's dam break (Fig. 2), wall pressure vs Buchner's experiment", Params, build,
+STUDY = Study("dam_break", "the paper's dam break (Fig. 2): wall pressure at four sensors vs De Courcy (2024) and Buchner's experiment", Params, build,
               report, quick={"dx": 0.01, "t_end": 0.2})
