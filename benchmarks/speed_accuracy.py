@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -32,6 +33,31 @@ FIGURES = {
     "dam_break_front": ["front_rms_rel_err"],
     "hydrostatic": ["p_bottom_rel_err", "max_u_over_sqrt_gd"],
 }
+
+
+def observed_orders(rows: list[dict], cols: list[str]) -> list[str]:
+    """Table rows of the observed order of convergence over each three successive runs
+    whose dx ratio is constant: for an error figure (name with "err" or "rms"), p = ln(e1/e2)
+    / ln(r); for any other figure f, Richardson's p = ln(|f1 - f2| / |f2 - f3|) / ln(r)."""
+    out = []
+    for a, b, c in zip(rows, rows[1:], rows[2:]):
+        r = a["dx"] / b["dx"]
+        if not (r > 1 and abs(b["dx"] / c["dx"] - r) < 1e-6 * r):
+            continue
+        vals = []
+        for col in cols:
+            f = [s.get(col) for s in (a, b, c)]
+            if any(not isinstance(v, (int, float)) for v in f):
+                vals.append("-")
+                continue
+            if "err" in col or "rms" in col:
+                num, den = abs(f[0]), abs(f[1])
+            else:
+                num, den = abs(f[0] - f[1]), abs(f[1] - f[2])
+            vals.append(f"{math.log(num / den) / math.log(r):.2f}" if num > 0 and den > 0 else "-")
+        label = f"observed order, dx {a['dx']:g} / {b['dx']:g} / {c['dx']:g}"
+        out.append("| " + " | ".join([label, "", "", "", "", "", ""] + vals) + " |")
+    return out
 
 
 def main() -> int:
@@ -63,6 +89,7 @@ def main() -> int:
                 s["status"] if not s.get("figures_partial") else f"{s['status']} at t = {s['t_reached']:.3g} s"]
         vals += [("-" if s.get(c) is None else f"{s[c]:.4g}") for c in cols]
         lines.append("| " + " | ".join(vals) + " |")
+    lines += observed_orders(rows, cols)
     table = "\n".join(lines)
     print(table)
     tag = f"_{args.tag}" if args.tag else ""

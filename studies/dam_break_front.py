@@ -13,7 +13,7 @@ from coupling import RunResult, Scene, Schedule
 from coupling.output import read_series
 from fluid.probes import MaxSpeed, SurgeFront
 
-from .dam_break import PAPER_DT, PAPER_DX, load_reference
+from .dam_break import PAPER_DT, PAPER_DX, load_reference  # the paper's dt at its dx: a constant CFL number
 from .params import require
 from .plots import curves
 from .numerics import Numerics
@@ -27,11 +27,17 @@ REFERENCES = {2.0: ("martin_moyce1952_front_n2_2.csv", "Martin & Moyce (1952), n
 @dataclass
 class Params(Numerics):
     """Column a wide and height_ratio * a high (m) at the left of a tank tank_length long
-    (None: long enough for the front to cover the data's whole range before it hits the far wall)."""
+    (None: long enough for the front to cover the data's whole range before it hits the far wall).
+    Like for like with Martin & Moyce (1952): their column (a = 2.25 in = 0.05715 m) and
+    water's own no-slip bed (wall_shear "laminar", mu = 1e-3 Pa s), at a / dx = 40.  With a
+    free-slip bed the front runs at the inviscid speed dZ/dT = 1.94 (Ritter's 2), ahead of
+    the experiment's 1.70; water's viscosity at the experiment's size gives 1.77."""
 
-    dx: float = PAPER_DX
-    a: float = 0.1
+    dx: float = 0.00142875
+    a: float = 0.05715
     height_ratio: float = 2.0
+    wall_shear: str = "laminar"
+    mu: float | None = 1.0e-3
     tank_length: float | None = None
     t_end: float | None = None
 
@@ -93,7 +99,15 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
     curves(folder / "front.png", f"Surge front, column a x {p.height_ratio:g} a, dx = {p.dx} m",
            "T = t sqrt(2g/a)", "Z = x_front / a",
            [{"x": T, "y": Z, "label": "SPH"}, {"x": ref[:, 0], "y": ref[:, 1], "label": label, "style": "o"}])
-    return {"front_rms_rel_err": float(np.sqrt(np.mean(rel**2))) if inside.any() else float("nan"),
+    late = ref[:, 0] >= 0.65 * ref[-1, 0]  # the last third of the record, where the front runs steadily
+    speeds = {}
+    if late.sum() >= 2 and T[-1] >= ref[late, 0].max():
+        m = (T >= ref[late, 0].min()) & (T <= ref[late, 0].max())
+        speeds = {"front_speed_late": float(np.polyfit(T[m], Z[m], 1)[0]),
+                  "front_speed_late_reference": float(np.polyfit(ref[late, 0], ref[late, 1], 1)[0]),
+                  "front_speed_definition": (f"dZ/dT fitted over T in [{ref[late, 0].min():.3g}, {ref[late, 0].max():.3g}]"
+                                             "; Ritter's inviscid shallow-water front runs at 2 in these units")}
+    return speeds | {"front_rms_rel_err": float(np.sqrt(np.mean(rel**2))) if inside.any() else float("nan"),
             "front_reference": label, "front_T_max": float(ref[inside, 0].max()) if inside.any() else float("nan"),
             "c0": scene.params["c0"]}
 
