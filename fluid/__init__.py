@@ -10,8 +10,9 @@ from .eos import PhaseEOS
 from .options import FluidOptions
 from .particles import KIND_FLUID, KIND_MOVING, KIND_WALL, PHASE_AIR, PHASE_WATER, ParticleSet
 from .solver import FluidSolver, GroupKinematics, SimulationError
+from .state import FluidState
 
 __all__ = [
-    "PhaseEOS", "FluidOptions", "ParticleSet", "FluidSolver", "GroupKinematics", "SimulationError",
+    "PhaseEOS", "FluidOptions", "ParticleSet", "FluidSolver", "GroupKinematics", "SimulationError", "FluidState",
     "KIND_FLUID", "KIND_WALL", "KIND_MOVING", "PHASE_WATER", "PHASE_AIR",
 ]

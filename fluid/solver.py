@@ -30,6 +30,7 @@ from .integrator import GUARD_MESSAGES, GUARD_OK, GUARD_OUTSIDE, density_drift, 
 from .kernels import cubic_flag
 from .options import FluidOptions
 from .particles import KIND_NAMES, ParticleSet
+from .state import FluidState, capture, restore
 
 
 class SimulationError(RuntimeError):
@@ -189,6 +190,7 @@ class FluidSolver:
         domain_lo: tuple[float, float],
         domain_hi: tuple[float, float],
         group_centres: Mapping[int, tuple[float, float]] | None = None,
+        group_angles: Mapping[int, float] | None = None,
     ) -> None:
         self.opt = options
         self.fluid = fluid
@@ -239,12 +241,22 @@ class FluidSolver:
         missing = [g for g in groups if g not in centres]
         if missing:
             raise ValueError(f"group_centres: no reference point for solid group(s) {missing}")
+        angles = dict(group_angles or {})
+        unknown = [g for g in angles if g not in groups]
+        if unknown:
+            raise ValueError(f"group_angles: no solid group(s) {unknown} (groups {groups})")
         self._table = np.zeros((max(self.n_groups, 1), 10))
         for g in groups:
             self._table[g, 1:3] = centres[g]
+            self._table[g, 3] = float(angles.get(g, 0.0))
         self.group_centres = self._table[: self.n_groups, 1:3]
+        self.group_angles0 = self._table[: self.n_groups, 3].copy()
         in_group = solid.group >= 0
-        solid.body_xy[in_group] = solid.pos[in_group] - self._table[solid.group[in_group], 1:3]
+        rel = solid.pos[in_group] - self._table[solid.group[in_group], 1:3]
+        th0 = self._table[solid.group[in_group], 3]
+        ct, st = np.cos(th0), np.sin(th0)  # b = R(-theta0) (r - c)
+        solid.body_xy[in_group, 0] = ct * rel[:, 0] + st * rel[:, 1]
+        solid.body_xy[in_group, 1] = -st * rel[:, 0] + ct * rel[:, 1]
         self.solid_force = np.zeros((solid.n, 2))
         self.group_force = np.zeros((self.n_groups, 3))
         self.solid_ghost = solid.vel.copy()
@@ -371,6 +383,26 @@ class FluidSolver:
         cfl = dt * (self.opt.c_max + self.u_max) / self.opt.h
         if cfl > self.max_cfl:
             self.max_cfl = cfl
+
+    # -- loads, checkpoints -------------------------------------------------
+    def group_loads(self, g: int) -> tuple[float, float, float]:
+        """(Fx, Fz, My) of the fluid on group g after the last step: force (N/m) and moment
+        (N m/m, counter-clockwise) about the group's current reference point; a fresh tuple,
+        never a view of the engine's arrays."""
+        if not 0 <= g < self.n_groups:
+            raise ValueError(f"group: no solid group {g} (groups 0..{self.n_groups - 1})")
+        f = self.group_force[g]
+        return (float(f[0]), float(f[1]), float(f[2]))
+
+    def save_state(self, into: FluidState | None = None) -> FluidState:
+        """A checkpoint of everything a step reads or writes (see fluid.state); fills the
+        buffers of ``into`` where given (no allocation)."""
+        return capture(self, into)
+
+    def restore_state(self, state: FluidState) -> None:
+        """Return to a checkpoint of save_state: the next step reproduces, to the last bit,
+        the step that followed the checkpoint."""
+        restore(self, state)
 
     @property
     def n_particles(self) -> int:

@@ -1,0 +1,104 @@
+"""A checkpoint of the fluid engine, so that a step can be repeated (implicit coupling)
+and a run can be resumed.
+
+A ``FluidState`` holds copies of everything a step reads or writes: every array of the
+fluid and solid particle sets (in their current, cell-sorted order), the solver's work
+arrays (ghost velocities of the solids, particle and group forces, density gradients,
+the group table, the guard), the clock and statistics (t, n_steps, u_max, max_cfl) and
+the neighbourhood (cell lists, Verlet lists, reference positions of the last build,
+solids' displacement since it).  Restoring copies the state back into the solver's live
+arrays, so the restored step runs the same floating-point operations in the same order
+and reproduces the original step to the last bit.
+
+Saving into an existing ``FluidState`` (``save_state(into=state)``) and restoring reuse
+its buffers: no allocation, unless a Verlet list has grown in width between the two.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+_SCALARS = ("t", "n_steps", "u_max", "max_cfl")
+
+
+@dataclass
+class FluidState:
+    """Copies of a FluidSolver's arrays by name and its scalars; see ``capture`` / ``restore``."""
+
+    arrays: dict[str, np.ndarray] = field(default_factory=dict)
+    scalars: dict[str, float | int] = field(default_factory=dict)
+
+    @property
+    def t(self) -> float:
+        """Simulated time of the checkpoint (s)."""
+        return float(self.scalars["t"])
+
+    @property
+    def nbytes(self) -> int:
+        """Memory held by the copies (bytes)."""
+        return sum(a.nbytes for a in self.arrays.values())
+
+
+def _live_arrays(solver) -> dict[str, np.ndarray]:
+    """The solver's live arrays by name (no copies), in a fixed order."""
+    out: dict[str, np.ndarray] = {}
+    for set_name, ps in (("fluid", solver.fluid), ("solid", solver.solid)):
+        for name in ps.array_names():
+            out[f"{set_name}.{name}"] = getattr(ps, name)
+    out["solid_ghost"] = solver.solid_ghost
+    out["solid_force"] = solver.solid_force
+    out["group_force"] = solver.group_force
+    out["group_table"] = solver._table
+    out["guard"] = solver._guard
+    if solver.rho_grad is not None:
+        out["rho_grad"] = solver.rho_grad
+    nbh = solver.nbh
+    for name, cells in (("fcells", nbh.fcells), ("scells", nbh.scells)):
+        out[f"{name}.start"] = cells.start
+        out[f"{name}.cell"] = cells.cell
+    for name in ("ff", "fs", "sf"):
+        lst = getattr(nbh, name)
+        out[f"{name}.index"] = lst.index
+        out[f"{name}.count"] = lst.count
+    out["fref"] = nbh.fref
+    out["sref"] = nbh.sref
+    return out
+
+
+def capture(solver, into: FluidState | None = None) -> FluidState:
+    """A checkpoint of ``solver`` (a FluidSolver); fills ``into``'s buffers where given."""
+    state = into if into is not None else FluidState()
+    for name, live in _live_arrays(solver).items():
+        buf = state.arrays.get(name)
+        if buf is None or buf.shape != live.shape or buf.dtype != live.dtype:
+            state.arrays[name] = live.copy()
+        else:
+            np.copyto(buf, live)
+    for name in _SCALARS:
+        state.scalars[name] = getattr(solver, name)
+    state.scalars["solid_disp2"] = solver.nbh.solid_disp2
+    state.scalars["n_builds"] = solver.nbh.n_builds
+    return state
+
+
+def restore(solver, state: FluidState) -> None:
+    """Put ``solver`` (a FluidSolver) back in the checkpoint ``state`` made by ``capture``."""
+    nbh = solver.nbh
+    for name in ("ff", "fs", "sf"):  # a list that grew since the checkpoint gets the saved width back
+        lst = getattr(nbh, name)
+        saved = state.arrays[f"{name}.index"]
+        if lst.index.shape != saved.shape:
+            lst.index = np.empty_like(saved)
+    live = _live_arrays(solver)
+    if live.keys() != state.arrays.keys():
+        raise ValueError(f"state: made by a solver of another shape (arrays {sorted(set(live) ^ set(state.arrays))})")
+    for name, arr in live.items():
+        saved = state.arrays[name]
+        if arr.shape != saved.shape:
+            raise ValueError(f"state: {name} has shape {saved.shape}, the solver's {arr.shape}")
+        np.copyto(arr, saved)
+    for name in _SCALARS:
+        setattr(solver, name, state.scalars[name])
+    nbh.solid_disp2 = state.scalars["solid_disp2"]
+    nbh.n_builds = state.scalars["n_builds"]
