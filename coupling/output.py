@@ -138,3 +138,71 @@ def read_snapshot(folder: Path, t: float) -> dict[str, np.ndarray | float]:
         out: dict[str, np.ndarray | float] = {k: g[k][()] for k in g}
         out["time"] = float(g.attrs["time"])
         return out
+
+
+KINEMATICS_FIELDS = ("x", "z", "theta", "vx", "vz", "omega", "ax", "az", "alpha")
+LOAD_FIELDS = ("fx", "fz", "my")
+
+
+class CouplingLog:
+    """coupling.csv: what was exchanged each step.  Columns: time (s, the step's end), dt (s),
+    iterations (fluid steps the step took), residual and converged (see coupling.schemes);
+    per group ``{name}_fx, _fz, _my``: the fluid's loads after the step (N/m, N m/m, about
+    the group's reference point); ``{name}_load_fx, ...``: the load the structure held over
+    the step (empty for a structure that takes none); ``{name}_x, _z, _theta, _vx, _vz,
+    _omega, _ax, _az, _alpha``: its kinematics at the step's end (m, rad, s).
+    Rows are buffered and written every 256 rows and at close."""
+
+    def __init__(self, folder: Path, names: dict[int, str], takes_loads: dict[int, bool]) -> None:
+        self.groups = sorted(names)
+        self.takes = takes_loads
+        header = ["time", "dt", "iterations", "residual", "converged"]
+        for g in self.groups:
+            n = names[g]
+            header += [f"{n}_{f}" for f in LOAD_FIELDS] + [f"{n}_load_{f}" for f in LOAD_FIELDS]
+            header += [f"{n}_{f}" for f in KINEMATICS_FIELDS]
+        self.header = tuple(header)
+        self._file = open(Path(folder) / "coupling.csv", "w", newline="")
+        self._file.write(",".join(header) + "\n")
+        self._rows: list[str] = []
+        self._closed = False
+
+    def row(self, t: float, dt: float, report, loads: dict, kinematics: dict) -> None:
+        """One step: ``report`` a schemes.StepReport, ``loads`` {g: (Fx, Fz, My)},
+        ``kinematics`` {g: GroupKinematics} at t."""
+        parts = [repr(float(t)), repr(float(dt)), str(report.iterations), f"{report.residual:.6e}",
+                 "1" if report.converged else "0"]
+        for g in self.groups:
+            parts += [f"{v:.12g}" for v in loads[g]]
+            a = report.applied.get(g)
+            parts += [f"{v:.12g}" for v in a] if a is not None else ["", "", ""]
+            k = kinematics[g]
+            parts += [f"{v:.12g}" for v in (k.centre[0], k.centre[1], k.theta, k.velocity[0], k.velocity[1],
+                                             k.omega, k.acceleration[0], k.acceleration[1], k.alpha)]
+        self._rows.append(",".join(parts))
+        if len(self._rows) >= 256:
+            self.flush()
+
+    def flush(self) -> None:
+        if self._rows:
+            self._file.write("\n".join(self._rows) + "\n")
+            self._rows.clear()
+        self._file.flush()
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self.flush()
+        self._file.close()
+        self._closed = True
+
+
+def read_coupling_log(folder: Path) -> dict[str, np.ndarray]:
+    """coupling.csv of a run folder as arrays by column (empty cells are NaN)."""
+    path = Path(folder) / "coupling.csv"
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2)
+    if data.size == 0:
+        return {h: np.zeros(0) for h in header}
+    return {h: data[:, k] for k, h in enumerate(header)}
