@@ -72,6 +72,10 @@ class Scene:
 
 @dataclass
 class RunResult:
+    """What a run did; ``coupling``: the scheme's name, fluid steps per time step (mean,
+    max), steps that did not converge, and wall seconds in the fluid's steps, in the
+    scheme's advance (fluid included) and in writing coupling.csv."""
+
     folder: Path
     n_steps: int
     wall_s: float
@@ -125,6 +129,7 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
     iterations: list[int] = []
     not_converged = 0
     coupling_wall = 0.0
+    log_wall = 0.0
     t0 = time.perf_counter()
     log = None
     try:
@@ -147,8 +152,10 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
                     iterations.append(report.iterations)
                     not_converged += not report.converged
                     if log is not None and scene.coupling_schedule.due(solver.n_steps, solver.t):
+                        w0 = time.perf_counter()
                         log.row(solver.t, step_dt, report, fluid.loads(),
                                 {g: p.kinematics(solver.t) for g, p in scene.participants.items()})
+                        log_wall += time.perf_counter() - w0
                     if scene.probe_schedule.due(solver.n_steps, solver.t):
                         _sample(probes, solver, out)
                     if scene.snapshot_schedule is not None and scene.snapshot_schedule.due(solver.n_steps, solver.t):
@@ -171,7 +178,7 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
     summary = {"scheme": getattr(scheme, "name", type(scheme).__name__),
                "iterations_mean": float(its.mean()), "iterations_max": int(its.max()),
                "steps_not_converged": int(not_converged), "fluid_wall_s": fluid.wall_s,
-               "coupling_wall_s": coupling_wall}
+               "coupling_wall_s": coupling_wall, "log_wall_s": log_wall}
     return RunResult(Path(folder), solver.n_steps, wall, rate, error, solver.t, summary)
 
 

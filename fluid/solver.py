@@ -8,6 +8,7 @@ outside by a ``motion`` callback (the coupling layer) at t^{n+1/2} and t^{n+1}.
 """
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from typing import Callable, Mapping
 
@@ -55,6 +56,7 @@ class GroupKinematics:
 
 
 GroupMotion = Callable[[float], Mapping[int, GroupKinematics]]
+_GENERATIONS = itertools.count(1)
 
 
 @nb.njit(cache=True)
@@ -148,6 +150,7 @@ class Neighbourhood:
         self.sref = np.zeros((solid.n, 2))
         self.solid_disp2 = 0.0  # solids' largest squared displacement since the last build
         self.n_builds = 0
+        self.generation = next(_GENERATIONS)  # unique per build: a checkpoint of the same build skips the lists
 
     def needs_rebuild(self, fluid: ParticleSet, solid: ParticleSet) -> bool:
         """Whether any particle has moved more than half the skin (a full check; the step
@@ -171,6 +174,7 @@ class Neighbourhood:
         self.sref[:] = solid.pos
         self.solid_disp2 = 0.0
         self.n_builds += 1
+        self.generation = next(_GENERATIONS)
         return None
 
 

@@ -12,6 +12,10 @@ and reproduces the original step to the last bit.
 
 Saving into an existing ``FluidState`` (``save_state(into=state)``) and restoring reuse
 its buffers: no allocation, unless a Verlet list has grown in width between the two.
+The neighbourhood's arrays change only when the lists are rebuilt, and each build has a
+unique ``generation``: a save into a state of the same build, and a restore onto the
+same build, skip them (about 70 % of the bytes), so repeating a step between rebuilds
+copies only the particle and work arrays.
 """
 from __future__ import annotations
 
@@ -40,8 +44,9 @@ class FluidState:
         return sum(a.nbytes for a in self.arrays.values())
 
 
-def _live_arrays(solver) -> dict[str, np.ndarray]:
-    """The solver's live arrays by name (no copies), in a fixed order."""
+def _live_arrays(solver, neighbourhood: bool = True) -> dict[str, np.ndarray]:
+    """The solver's live arrays by name (no copies), in a fixed order; with the
+    neighbourhood's (which change only when the lists are rebuilt) where asked."""
     out: dict[str, np.ndarray] = {}
     for set_name, ps in (("fluid", solver.fluid), ("solid", solver.solid)):
         for name in ps.array_names():
@@ -53,6 +58,8 @@ def _live_arrays(solver) -> dict[str, np.ndarray]:
     out["guard"] = solver._guard
     if solver.rho_grad is not None:
         out["rho_grad"] = solver.rho_grad
+    if not neighbourhood:
+        return out
     nbh = solver.nbh
     for name, cells in (("fcells", nbh.fcells), ("scells", nbh.scells)):
         out[f"{name}.start"] = cells.start
@@ -69,7 +76,8 @@ def _live_arrays(solver) -> dict[str, np.ndarray]:
 def capture(solver, into: FluidState | None = None) -> FluidState:
     """A checkpoint of ``solver`` (a FluidSolver); fills ``into``'s buffers where given."""
     state = into if into is not None else FluidState()
-    for name, live in _live_arrays(solver).items():
+    same_build = state.scalars.get("generation") == solver.nbh.generation  # its lists are the live ones
+    for name, live in _live_arrays(solver, not same_build).items():
         buf = state.arrays.get(name)
         if buf is None or buf.shape != live.shape or buf.dtype != live.dtype:
             state.arrays[name] = live.copy()
@@ -79,19 +87,22 @@ def capture(solver, into: FluidState | None = None) -> FluidState:
         state.scalars[name] = getattr(solver, name)
     state.scalars["solid_disp2"] = solver.nbh.solid_disp2
     state.scalars["n_builds"] = solver.nbh.n_builds
+    state.scalars["generation"] = solver.nbh.generation
     return state
 
 
 def restore(solver, state: FluidState) -> None:
     """Put ``solver`` (a FluidSolver) back in the checkpoint ``state`` made by ``capture``."""
     nbh = solver.nbh
-    for name in ("ff", "fs", "sf"):  # a list that grew since the checkpoint gets the saved width back
-        lst = getattr(nbh, name)
-        saved = state.arrays[f"{name}.index"]
-        if lst.index.shape != saved.shape:
-            lst.index = np.empty_like(saved)
-    live = _live_arrays(solver)
-    if live.keys() != state.arrays.keys():
+    same_build = state.scalars["generation"] == nbh.generation  # the lists have not been rebuilt since
+    if not same_build:
+        for name in ("ff", "fs", "sf"):  # a list that grew since the checkpoint gets the saved width back
+            lst = getattr(nbh, name)
+            saved = state.arrays[f"{name}.index"]
+            if lst.index.shape != saved.shape:
+                lst.index = np.empty_like(saved)
+    live = _live_arrays(solver, not same_build)
+    if not live.keys() <= state.arrays.keys():
         raise ValueError(f"state: made by a solver of another shape (arrays {sorted(set(live) ^ set(state.arrays))})")
     for name, arr in live.items():
         saved = state.arrays[name]
@@ -102,3 +113,4 @@ def restore(solver, state: FluidState) -> None:
         setattr(solver, name, state.scalars[name])
     nbh.solid_disp2 = state.scalars["solid_disp2"]
     nbh.n_builds = state.scalars["n_builds"]
+    nbh.generation = state.scalars["generation"]

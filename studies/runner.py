@@ -40,6 +40,7 @@ def run_study(name: str, values: dict[str, Any], folder: Path, progress: bool = 
         "dx": params.dx,
         "dt": scene.dt if scene.dt is not None else f"eqs. 17-19, CFL {scene.cfl:g}",
         "t_end": scene.t_end,
+        "coupling": result.coupling,
     }
     summary |= _figures(study, params, scene, result, Path(folder))
     summary["parameters"] = asdict(params)

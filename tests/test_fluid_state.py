@@ -54,7 +54,8 @@ def _motion(theta0: float):
 
 def _snapshot(solver: FluidSolver) -> dict:
     st = solver.save_state()
-    return {**{k: v.copy() for k, v in st.arrays.items()}, **st.scalars}
+    scalars = {k: v for k, v in st.scalars.items() if k != "generation"}  # a build's label, unique per rebuild
+    return {**{k: v.copy() for k, v in st.arrays.items()}, **scalars}
 
 
 def _assert_same(a: dict, b: dict) -> None:
@@ -146,3 +147,20 @@ def test_bad_group_angle():
         opt = FluidOptions(dx=DX, phases=(eos,))
         fluid = ParticleSet.build(lattice(0, 0, 0.1, 0.1, DX), rho=1000.0, vol=DX * DX, kind=KIND_FLUID)
         FluidSolver(fluid, ParticleSet.empty(), opt, (-0.1, -0.1), (0.2, 0.2), group_angles={2: 0.1})
+
+
+def test_repeated_step_within_one_build_is_bit_exact():
+    """The implicit scheme's pattern: save, step, restore, step again (the lists not rebuilt)."""
+    solver = _dam_break(skin=0.5)
+    motion = _motion(0.0)
+    for _ in range(3):
+        solver.step(3e-4, motion)
+    state = solver.save_state()
+    generation = solver.nbh.generation
+    solver.step(3e-4, motion)
+    assert solver.nbh.generation == generation  # no rebuild: the restore skips the lists
+    first = _snapshot(solver)
+    for _ in range(3):
+        solver.restore_state(state)
+        solver.step(3e-4, motion)
+        _assert_same(first, _snapshot(solver))
