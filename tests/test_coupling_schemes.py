@@ -178,3 +178,16 @@ def test_implicit_with_an_fmu_body(tmp_path):
         ImplicitScheme().check({0: body})
     ExplicitScheme().check({0: body})
     body.finalize()
+
+
+@pytest.mark.parametrize("solver, expected", [("rigid", 2.0), ("pymunk", 1.0), ("user_solver_example:RK4Solver", 2.0)])
+def test_explicit_order_per_body_solver(solver, expected):
+    """Under the explicit scheme each solver keeps its own order up to the scheme's 2:
+    pymunk (symplectic Euler) 1, the user's RK4 2 (the load held over a step caps it)."""
+    t_end = 2.0
+    dts = [0.04, 0.02, 0.01]
+    x_ex, _ = oscillator(MASS, K, 0.0, AMP, t_end)
+    errors = [abs(_run(ExplicitScheme(), dt, t_end, solver=solver)[0].x - x_ex) for dt in dts]
+    slope = _slope(dts, errors)
+    print(f"explicit, {solver}: errors {['%.2e' % e for e in errors]}, slope {slope:.3f}")
+    assert slope == pytest.approx(expected, abs=0.25)
