@@ -7,8 +7,13 @@ import csv
 import json
 from pathlib import Path
 
+from typing import TYPE_CHECKING
+
 import h5py
 import numpy as np
+
+if TYPE_CHECKING:
+    from .schemes import StepReport
 
 SNAPSHOT_FIELDS = ("rho", "p", "kind", "phase", "ident")
 
@@ -167,7 +172,7 @@ class CouplingLog:
         self._rows: list[str] = []
         self._closed = False
 
-    def row(self, t: float, dt: float, report, loads: dict, kinematics: dict) -> None:
+    def row(self, t: float, dt: float, report: "StepReport", loads: dict, kinematics: dict) -> None:
         """One step: ``report`` a schemes.StepReport, ``loads`` {g: (Fx, Fz, My)},
         ``kinematics`` {g: GroupKinematics} at t."""
         parts = [repr(float(t)), repr(float(dt)), str(report.iterations), f"{report.residual:.6e}",
