@@ -3,8 +3,9 @@ still water 0.4 m deep in a 1.2 m tank at dx = 0.02 m.
 
 Held fixed at its Archimedes draft (0.1 m) the fluid's vertical force is rho g V_submerged
 (within 1.5 %) and its moment about the centre of mass ~0; released free 0.02 m above
-equilibrium, the explicit and the implicit schemes give the same motion; coupling.csv and
-the body's series are written; bad scenes are refused before the run."""
+equilibrium, the explicit and the implicit schemes give the same motion; a box of
+100 kg/m^3 makes the explicit scheme diverge and the implicit one holds it; coupling.csv
+and the body's series are written; bad scenes are refused before the run."""
 import numpy as np
 import pytest
 
@@ -93,3 +94,25 @@ def test_bad_coupled_scenes():
     scene = Scene("s", box.solver, 0.1, None, {}, participants={0: BodyParticipant.from_spec("rigid", spec)})
     with pytest.raises(ValueError, match="must be the body's centre of mass"):
         run_scene(scene, "/tmp/never_written_coupling_run", progress=False)
+
+
+def test_light_box_explicit_fails_implicit_holds(tmp_path):
+    """A box of 100 kg/m^3 (draft 0.02 m = 1 dx, mass 6 kg/m, below the ~9 kg/m of water
+    within a smoothing length under it), heave only, at its draft: the explicit scheme
+    diverges within 0.04 s, the implicit one holds it still."""
+    results = {}
+    for coupling in ("explicit", "implicit"):
+        box = box_in_tank(_options(), density=100.0)
+        spec = BodySpec.box(0.3, 0.2, 100.0, centre_of_mass=box.centre, dofs="heave")
+        scene = Scene("light_box", box.solver, 0.06, None, {}, [], Schedule(steps=10),
+                      participants={BOX_GROUP: BodyParticipant.from_spec("rigid", spec, name="box")},
+                      coupling=coupling)
+        result = run_scene(scene, tmp_path / coupling, progress=False)
+        log = read_coupling_log(tmp_path / coupling)
+        results[coupling] = (result, log, float(np.abs(log["box_z"] - box.centre[1]).max()))
+    exp, imp = results["explicit"], results["implicit"]
+    print(f"\nlight box (100 kg/m^3): explicit {exp[0].error or 'ran'} (|z - z0| up to {1e3 * exp[2]:.2f} mm); "
+          f"implicit: {imp[0].n_steps} steps, |z - z0| <= {1e3 * imp[2]:.3f} mm, iterations per step mean "
+          f"{imp[0].coupling['iterations_mean']:.2f}, max {imp[0].coupling['iterations_max']}")
+    assert exp[0].error is not None and exp[0].t < 0.05
+    assert imp[0].error is None and imp[2] < 1e-3 and imp[0].coupling["steps_not_converged"] == 0
