@@ -53,7 +53,7 @@ def moving_average(t: np.ndarray, y: np.ndarray, window: float) -> np.ndarray:
     if window <= 0 or t.size < 2:
         return y.copy()
     dt = float(np.median(np.diff(t)))
-    k = max(1, int(round(window / dt)))
+    k = max(1, min(int(round(window / dt)), y.size))  # np.convolve 'same' returns the longer of the two
     good = np.isfinite(y)
     yy = np.where(good, y, 0.0)
     kern = np.ones(k)
