@@ -113,4 +113,4 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
 
 
 STUDY = Study("dam_break_front", "surge front of a collapsing column vs Martin & Moyce / Koshizuka & Oka", Params,
-              build, report, quick={"dx": 0.01, "t_end": 0.05})
+              build, report, quick={"dx": 0.005, "t_end": 0.02})

@@ -9,7 +9,8 @@ from studies.runner import run_study
 @pytest.mark.parametrize("values,field", [
     ({"dx": -0.01}, "dx"),
     ({"L": 2.0}, "L"),
-    ({"H": 0.7}, "H"),
+    ({"H": 0.7, "tank_height": 0.6}, "H"),
+    ({"probe_interval": 0.05}, "probe_interval"),
     ({"no_such_key": 1}, "no_such_key"),
     ({"dx": "abc"}, "dx"),
     ({"dt": 1e-3, "dx": 0.01}, "dt"),

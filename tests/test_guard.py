@@ -7,7 +7,7 @@ from studies.dam_break import Params, build
 
 
 def test_escaping_particle_stops_the_run(tmp_path):
-    scene = build(Params(dx=0.01, t_end=0.1))
+    scene = build(Params(dx=0.01, t_end=0.1, tank_height=0.6))  # the paper's lid, 0.3 m above the water
     fluid = scene.solver.fluid
     k = int(np.argmax(fluid.pos[:, 1]))
     fluid.vel[k] = (0.0, 400.0)  # leaves the closed tank within a few steps
