@@ -99,24 +99,50 @@ class PressureProbe(_PointProbe):
         return (float(s[1] / s[0]) if s[0] > 0 else float("nan"),)
 
 
+@nb.njit(cache=True)
+def lattice_kernel_sum(x, z, lat, vol, h, cubic):
+    """sum V W(x - x_j) over the lattice points ``lat`` (n, 2) of volume ``vol`` (m^2)."""
+    supp2 = 4.0 * h * h
+    s = 0.0
+    for j in range(lat.shape[0]):
+        dx = x - lat[j, 0]
+        dz = z - lat[j, 1]
+        r2 = dx * dx + dz * dz
+        if r2 < supp2:
+            s += kernel_w(np.sqrt(r2) / h, h, cubic) * vol
+    return s
+
+
 @dataclass
 class WallSensor:
     """Pressure (Pa) of a sensor on a wall: the mean over its face, a vertical segment
-    ``height`` (m) tall centred at (x, z), of the Shepard-weighted pressure of eq. 8 at
-    ``n_points`` evenly spaced points (as a transducer averages over its membrane).  A
-    point with no fluid in its kernel support reads 0 (dry: atmospheric)."""
+    ``height`` (m) tall centred at (x, z), of the kernel estimate of eq. 8 at ``n_points``
+    evenly spaced points (as a transducer averages over its membrane).
+
+    At each point p = sum (p_j + rho_j g.(x - x_j)) V_j W / max(S, S_wet), with S = sum V_j W
+    and S_wet the sum the point would have with fluid on the lattice ``wet_lattice`` (n, 2)
+    of spacing ``dx`` filling the water's side of the wall: where the support is only
+    partly wet the missing neighbours count as air at p = 0 (a film or a lone splash
+    particle on the membrane reads nearly atmospheric, not its own pressure as plain
+    Shepard normalisation would make it); a fully wet point is the Shepard estimate.
+    Without a wet lattice, plain Shepard; a point with no fluid in support reads 0."""
 
     name: str
     x: float
     z: float
     height: float
     n_points: int = 5
+    wet_lattice: np.ndarray | None = None
+    dx: float = 0.0
 
     def __post_init__(self) -> None:
         if not (self.height >= 0 and self.n_points >= 1):
             raise ValueError(f"{self.name}: need height >= 0 and n_points >= 1")
+        if self.wet_lattice is not None and not self.dx > 0:
+            raise ValueError(f"{self.name}: a wet lattice needs its spacing dx > 0")
         half = 0.5 * self.height
         self._zs = np.linspace(self.z - half, self.z + half, self.n_points) if self.n_points > 1 else np.array([self.z])
+        self._wet = None
         self._out = np.zeros(5)
 
     @property
@@ -125,12 +151,19 @@ class WallSensor:
 
     def sample(self, solver) -> tuple[float, ...]:
         f, g = solver.fluid, solver.grid
+        if self._wet is None:
+            self._wet = np.zeros(self._zs.size)
+            if self.wet_lattice is not None:
+                lat = np.ascontiguousarray(self.wet_lattice, dtype=np.float64)
+                for k, z in enumerate(self._zs):
+                    self._wet[k] = lattice_kernel_sum(self.x, z, lat, self.dx * self.dx, solver.opt.h, solver.cubic)
         total = 0.0
-        for z in self._zs:
+        for k, z in enumerate(self._zs):
             point_sums(self.x, z, f.pos, f.vel, f.rho, f.p, f.mass, solver.fcells.start, g.x0, g.z0, g.size,
                        g.ncx, g.ncz, solver.opt.h, solver.cubic, solver.gx, solver.gz, self._out)
-            if self._out[0] > 0:
-                total += self._out[1] / self._out[0]
+            norm = max(self._out[0], self._wet[k])
+            if norm > 0:
+                total += self._out[1] / norm
         return (total / self._zs.size,)
 
 

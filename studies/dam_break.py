@@ -21,6 +21,7 @@ import numpy as np
 
 from coupling import RunResult, Scene, Schedule
 from coupling.output import read_series, read_snapshot
+from fluid.geometry import lattice
 from fluid.probes import MaxSpeed, SurgeFront, WallSensor
 
 from .params import require
@@ -108,9 +109,12 @@ def build(p: Params) -> Scene:
                           closed_top=True, still_level=p.H)
     face = SENSOR_HEIGHT * p.H
     n_face = max(3, int(math.ceil(face / (0.25 * p.dx))) + 1)  # points no more than dx/4 apart
-    probes = [WallSensor(f"p{k}", p.tank, z * p.H, face, n_face) for k, z in enumerate(DECOURCY_SENSORS, start=1)]
-    probes += [WallSensor("p_upper", p.tank, BUCHNER_SENSORS["p_upper"][1] * p.H, face, n_face),
-               SurgeFront("front", 2.0 * p.dx), MaxSpeed()]
+    cells = math.ceil((2.0 * opt.h + face) / p.dx)  # the kernel's reach from a sensor, in whole cells
+    top = (math.ceil(BUCHNER_SENSORS["p_upper"][1] * p.H / p.dx) + cells) * p.dx
+    wet = lattice(p.tank - cells * p.dx, 0.0, p.tank, top, p.dx)  # the water's lattice next to the sensors
+    heights = [(f"p{k}", z) for k, z in enumerate(DECOURCY_SENSORS, start=1)] + [("p_upper", BUCHNER_SENSORS["p_upper"][1])]
+    probes = [WallSensor(name, p.tank, z * p.H, face, n_face, wet_lattice=wet, dx=p.dx) for name, z in heights]
+    probes += [SurgeFront("front", 2.0 * p.dx), MaxSpeed()]
     params = asdict(p) | {"c0": c0, "dt_used": p.step, "t_end_used": p.run_time, "tank_length_used": p.tank,
                           "tank_height_used": p.height, "mach": math.sqrt(2 * p.g * p.H) / c0}
     return Scene("dam_break", solver, p.run_time, p.step, params, probes,

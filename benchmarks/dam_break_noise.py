@@ -1,0 +1,74 @@
+"""What rings in the dam break's wall pressure: one parameter varied at a time.
+
+    python benchmarks/dam_break_noise.py [--dx 0.005] [--from-runs]
+
+Runs the dam break (defaults, De Courcy's tank) and one variant per line of VARIANTS,
+each in runs/dam_break_noise/NAME/, and tabulates the rms figures, the noise figure
+(P4 high-passed at 4/t*), the period of its strongest spectral peak, and the noise
+in four windows of t* (the ringing comes in bursts).  The table goes to
+benchmarks/results/dam_break_noise.md.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from coupling.output import read_series  # noqa: E402
+from studies.pressure_analysis import noise_rms  # noqa: E402
+from studies.runner import run_study  # noqa: E402
+
+VARIANTS = {
+    "defaults": {},
+    "c0_factor=20, dt=5e-5": {"c0_factor": 20.0, "dt": 5e-5},
+    "c0_factor=7": {"c0_factor": 7.0},
+    "dt=5e-5 (half)": {"dt": 5e-5},
+    "delta=0.3": {"delta": 0.3},
+    "delta_form=antuono": {"delta_form": "antuono"},
+    "alpha=0.01": {"alpha": 0.01},
+    "alpha=0.02": {"alpha": 0.02},
+    "alpha=0.1": {"alpha": 0.1},
+    "wall_shear=laminar, mu=1e-3": {"wall_shear": "laminar", "mu": 1e-3},
+}
+FIGURES = ["front_arrival_t", "p1_rms_vs_decourcy", "p2_rms_vs_decourcy", "p3_rms_vs_decourcy",
+           "p4_rms_vs_decourcy", "p4_noise_rms", "p4_noise_period"]
+WINDOWS = [(2.4, 3.5), (3.5, 4.5), (4.5, 5.5), (5.5, 7.0)]
+
+
+def folder_name(label: str) -> str:
+    return "".join(c if c.isalnum() or c in ".-" else "_" for c in label)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dx", type=float, default=0.005)
+    ap.add_argument("--from-runs", action="store_true", help="tabulate runs already made (no stepping)")
+    args = ap.parse_args()
+    head = ["variant"] + FIGURES + [f"P4 noise t* {a:g}-{b:g}" for a, b in WINDOWS] + ["wall (s)"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for label, values in VARIANTS.items():
+        folder = ROOT / "runs" / "dam_break_noise" / folder_name(label)
+        if args.from_runs:
+            s = json.loads((folder / "summary.json").read_text())
+        else:
+            s = run_study("dam_break", values | {"dx": args.dx}, folder, progress=False)
+        series = read_series(folder)
+        ts = math.sqrt(s["parameters"]["H"] / s["parameters"]["g"])
+        pstar = series["p4"] / (1000.0 * s["parameters"]["g"] * s["parameters"]["H"])
+        windows = [noise_rms(series["time"] / ts, pstar, w) for w in WINDOWS]
+        row = [label] + [f"{s[k]:.3g}" for k in FIGURES] + [f"{w:.3g}" for w in windows] + [f"{s['wall_s']:.0f}"]
+        lines.append("| " + " | ".join(row) + " |")
+        print(lines[-1], flush=True)
+    out = ROOT / "benchmarks" / "results" / "dam_break_noise.md"
+    out.write_text(f"# Dam break: what rings (dx = {args.dx:g} m)\n\n`python benchmarks/dam_break_noise.py --dx "
+                   f"{args.dx:g}`\n\n" + "\n".join(lines) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
