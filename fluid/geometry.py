@@ -54,6 +54,12 @@ def polyline_signed_distance(points: np.ndarray, vertices: np.ndarray) -> np.nda
     return sign * best
 
 
+ON_LINE = 1e-6
+"""Points within ON_LINE spacings of a bed polyline count as on it (and go to the fluid):
+the wall and fluid lattices are built from different origins, so their coordinates differ
+by rounding, and a point on the line must not fall in both sets or in neither."""
+
+
 def bed_walls(vertices: np.ndarray, dx: float, layers: int) -> np.ndarray:
     """Wall particles filling ``layers`` spacings below a bed polyline (m), on the dx lattice."""
     lo = vertices.min(axis=0) - (layers + 1) * dx
@@ -62,11 +68,19 @@ def bed_walls(vertices: np.ndarray, dx: float, layers: int) -> np.ndarray:
                   np.ceil(hi[0] / dx) * dx, np.ceil(hi[1] / dx) * dx, dx)
     sd = polyline_signed_distance(pts, vertices)
     inside_x = (pts[:, 0] >= vertices[0, 0]) & (pts[:, 0] <= vertices[-1, 0])
-    return pts[inside_x & (sd < 0.0) & (sd >= -layers * dx)]
+    return pts[inside_x & (sd < -ON_LINE * dx) & (sd >= -layers * dx)]
 
 
-def water_above_bed(vertices: np.ndarray, x0: float, x1: float, level: float, dx: float) -> np.ndarray:
+def water_above_bed(vertices: np.ndarray, x0: float, x1: float, level: float, dx: float,
+                    clearance: float = 0.0) -> np.ndarray:
     """Fluid particles on the dx lattice between x0 and x1 (m), below ``level`` (m) and at
-    least a quarter spacing above the bed polyline."""
+    least ``clearance`` spacings above the bed polyline.
+
+    The default 0 makes the fluid the exact complement of `bed_walls` on the same lattice:
+    every cell centre is fluid or wall, so the kernel sees a full lattice at a staircase
+    too, as it does on a flat bed (whose faces lie half a spacing from both).  A clearance
+    leaves empty cells along a slope (0.25 dx: 17 holes on the first 1 m of the 1:5 beach at
+    dx = 0.02 m), and the fluid above each hole starts with an unbalanced pressure force of
+    up to 6 g (issue 11, part 4)."""
     pts = lattice(x0, 0.0, x1, level, dx)
-    return pts[polyline_signed_distance(pts, vertices) > 0.25 * dx]
+    return pts[polyline_signed_distance(pts, vertices) >= (clearance - ON_LINE) * dx]
