@@ -59,7 +59,11 @@ class Params(Numerics):
     reflection; a line of gauges ``envelope_spacing`` apart along the flat bed (0: none)
     for the first harmonic's envelope, which splits the error into generation and decay.
     damping_start None: the paper's beach alone absorbs the waves; x (m): a damping zone
-    (FluidOptions.damping) from there to the beach's top, at up to ``damping_beta`` (1/s)."""
+    (FluidOptions.damping) from there to the beach's top, at up to ``damping_beta`` (1/s).
+    hold_piston: the piston stays at rest (a tank of still water, which must stay still).
+    The water fills whole lattice rows: its still level is `still_water_level`, d rounded to
+    a multiple of dx (0.28 m for d = 0.27 m at dx = 0.02 m), and the fluid starts hydrostatic
+    below that level, the lattice's top face."""
 
     dx: float = 0.01
     depth: float = 0.27
@@ -86,6 +90,7 @@ class Params(Numerics):
     snapshot_interval: float = 1.0
     snapshot_time: float = 16.0
     theory_order: int = 20
+    hold_piston: bool = False
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -140,6 +145,11 @@ class Params(Numerics):
         return PistonMotion(self.depth, self.H, self.T, order=self.order, ramp_periods=self.ramp_periods, g=self.g)
 
     @property
+    def still_water_level(self) -> float:
+        """The water lattice's top face (m): round(d / dx) rows of dx (as `lattice` fills them)."""
+        return int(round(self.depth / self.dx)) * self.dx
+
+    @property
     def bed(self) -> np.ndarray:
         """Bed polyline (m): behind the piston's stroke, the flat bed, the beach."""
         rise = self.depth + self.freeboard
@@ -159,8 +169,9 @@ def build(p: Params) -> Scene:
     dx = p.dx
     bed = p.bed
     x_end = float(bed[-1, 0])
-    fp = water_above_bed(bed, 0.0, x_end, p.depth, dx)
-    fluid = ParticleSet.build(fp, rho=hydrostatic_density(fp[:, 1], p.depth, eos, p.g), vol=dx * dx, kind=KIND_FLUID)
+    level = p.still_water_level
+    fp = water_above_bed(bed, 0.0, x_end, level, dx)
+    fluid = ParticleSet.build(fp, rho=hydrostatic_density(fp[:, 1], level, eos, p.g), vol=dx * dx, kind=KIND_FLUID)
     top = p.depth + p.freeboard
     walls = np.vstack([bed_walls(bed, dx, 3), lattice(x_end, -3 * dx, x_end + 3 * dx, top, dx)])
     pist = lattice(-3 * dx, 0.0, 0.0, top, dx)
@@ -171,14 +182,18 @@ def build(p: Params) -> Scene:
     ])
     solver = FluidSolver(fluid, solid, opt, (-0.6, -4 * dx), (x_end + 4 * dx, top + 0.7),
                          group_centres={PISTON_GROUP: (0.0, 0.0)})
-    motion = PrescribedMotion((0.0, 0.0), lambda t: (piston.position(t), piston.velocity(t), piston.acceleration(t)))
+    if p.hold_piston:
+        motion = PrescribedMotion((0.0, 0.0), lambda t: (0.0, 0.0, 0.0))
+    else:
+        motion = PrescribedMotion((0.0, 0.0), lambda t: (piston.position(t), piston.velocity(t), piston.acceleration(t)))
     probes = [WaveGauge(f"eta_x{x:g}", x, 0.0, top, 0.25 * dx) for x in p.gauge_positions]
     probes += [WaveGauge(f"eta_r{n}", x, 0.0, top, 0.25 * dx)
                for n, x in enumerate(p.reflection_array(piston.wavelength), start=1)]
     probes += [WaveGauge(f"eta_e{x:g}", x, 0.0, top, 0.25 * dx) for x in p.envelope_positions]
     probes += [VelocityGauge(f"vel_x{p.velocity_gauge_x:g}", p.velocity_gauge_x, p.velocity_gauge_z),
                GroupForce("piston", PISTON_GROUP), MaxSpeed()]
-    params = asdict(p) | {"c0": c0, "stroke_theory": piston.stroke, "wavelength_theory": piston.wavelength,
+    params = asdict(p) | {"c0": c0, "still_water_level": level, "stroke_theory": piston.stroke,
+                          "wavelength_theory": piston.wavelength,
                           "madsen_e2": piston.second_order_amplitude}
     dt = p.time_step(PAPER_DT, PAPER_DX)
     params["dt_used"] = dt
