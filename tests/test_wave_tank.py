@@ -89,3 +89,45 @@ def test_envelope_recovers_the_generation_error_and_the_decay(tmp_path):
     assert out["a1_decay_per_m_bed_layer"] < kappa / 10  # real water's bed layer: 0.15 %/m
     assert (tmp_path / "envelope_a1.png").stat().st_size > 0
     assert "no envelope gauges" in _envelope(p, piston, stream, {"time": s["time"]}, tmp_path)["envelope"]
+
+
+def test_still_tank_starts_in_balance():
+    """The wave tank's initial state is hydrostatic to within the free surface's kernel
+    truncation: no fluid particle starts with |a| above 0.1 g (before issue 11 part 4 the
+    fluid beside the beach's empty lattice cells started at 6.4 g, the top row at 0.5 g
+    where d is not a whole number of rows, as at dx = 0.02 m)."""
+    p = Params(dx=0.02, hold_piston=True)
+    solver = build(p).solver
+    a = np.hypot(*solver.fluid.acc.T)
+    worst = int(np.argmax(a))
+    print(f"max |a| at t = 0: {a[worst]:.3f} m/s^2 at {solver.fluid.pos[worst]}")
+    assert a[worst] < 0.1 * p.g
+
+
+def _still_tank_max_speed(p: Params, t_settle: float) -> float:
+    """Largest fluid speed (m/s) over every step after t_settle (s) of the tank with the piston held."""
+    from coupling.loop import _motion
+
+    scene = build(p)
+    solver, motion = scene.solver, _motion(scene.participants)
+    worst = 0.0
+    while solver.t < p.t_end - 1e-12:
+        solver.step(scene.dt, motion)
+        if solver.t > t_settle:
+            worst = max(worst, solver.u_max)
+    return worst
+
+
+@pytest.mark.xfail(strict=True, reason="reaches 1.24 % of sqrt(g d) at dx = 0.02 m: the piston's wall particles "
+                   "above the still water drive its free-surface corner (0.020 m/s; 0.007 m/s with them cut at the "
+                   "water line), and the Antuono density gradient falls back to Molteni-Colagrossi for the fluid "
+                   "next to the bed (det A < DET_MIN = 0.5), which drives a flow along the beach's toe that grows "
+                   "to 0.019 m/s at 1 s (gone with DET_MIN = 0.05): both in the engine (issue 11, part 4)")
+def test_still_tank_stays_at_rest():
+    """The wave tank with its piston held still for 1 s keeps every fluid speed below 1 % of
+    sqrt(g d) after the first 0.1 s (issue 11, part 4)."""
+    p = Params(dx=0.02, hold_piston=True, t_end=1.0)
+    worst = _still_tank_max_speed(p, 0.1)
+    limit = 0.01 * np.sqrt(p.g * p.depth)
+    print(f"max |u| after 0.1 s: {worst:.4f} m/s = {worst / limit:.2f} % of sqrt(g d)")
+    assert worst < limit
