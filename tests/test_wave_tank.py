@@ -131,3 +131,37 @@ def test_still_tank_stays_at_rest():
     limit = 0.01 * np.sqrt(p.g * p.depth)
     print(f"max |u| after 0.1 s: {worst:.4f} m/s = {worst / limit:.2f} % of sqrt(g d)")
     assert worst < limit
+
+
+def test_velocity_gauge_reads_the_stream_function_on_the_tank_lattice():
+    """The velocity gauge and its first-harmonic fit, fed the stream-function velocities on the
+    wave tank's own particles (the lattice at rest, the field set at each sample time), return
+    the theory's u1 and w1 at (4 m, 0.12 m) within 1 % and their phases within 0.02 rad: the
+    gauge's Shepard interpolation, its point and the sign and phase of w are right, and a w1
+    error of the runs comes from the SPH velocities themselves (issue 11, part 3)."""
+    from fluid.probes import VelocityGauge
+    from wavemaker import harmonic_fit
+
+    p = Params(dx=0.02)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", WaveTheoryWarning)
+        stream = wave_for_piston(p.piston(), "stream", order=p.theory_order)
+    solver = build(p).solver
+    gauge = VelocityGauge("v", p.velocity_gauge_x, p.velocity_gauge_z)
+    t = np.arange(0.0, 2 * p.T, 0.01)
+    x, z = solver.fluid.pos.T
+    read = []
+    for ti in t:
+        u, w = stream.velocity(x, z, ti)
+        solver.fluid.vel[:, 0], solver.fluid.vel[:, 1] = u, w
+        read.append(gauge.sample(solver))
+    read = np.array(read)
+    for i, name in enumerate("uw"):
+        theory = harmonic_fit(t, np.asarray(stream.velocity(p.velocity_gauge_x, p.velocity_gauge_z, t)[i]), p.T)
+        got = harmonic_fit(t, read[:, i], p.T)
+        err = got.amplitudes[0] / theory.amplitudes[0] - 1.0
+        dphi = (got.phases[0] - theory.phases[0] + np.pi) % (2 * np.pi) - np.pi
+        print(f"{name}1: gauge {got.amplitudes[0]:.4f} m/s, theory {theory.amplitudes[0]:.4f} m/s ({err:+.4f}), "
+              f"phase {dphi:+.4f} rad")
+        assert abs(err) < 0.01
+        assert abs(dphi) < 0.02
