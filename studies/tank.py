@@ -53,7 +53,7 @@ def moving_average(t: np.ndarray, y: np.ndarray, window: float) -> np.ndarray:
     if window <= 0 or t.size < 2:
         return y.copy()
     dt = float(np.median(np.diff(t)))
-    k = max(1, int(round(window / dt)))
+    k = min(max(1, int(round(window / dt))), t.size)  # np.convolve "same" returns max(len) samples
     good = np.isfinite(y)
     yy = np.where(good, y, 0.0)
     kern = np.ones(k)

@@ -24,6 +24,7 @@ def test_poiseuille_start_up():
     period = 20 * dx
     u_max = F * L**2 / (8 * NU)
     opt = FluidOptions(dx=dx, phases=(PhaseEOS(RHO, 100 * u_max),), gravity=(F, 0.0), mu=(NU * RHO,),
+                       wall_shear="laminar",
                        periodic_x=(0.0, period))
     fluid = ParticleSet.build(lattice(0.0, 0.0, period, L, dx), rho=RHO, vol=dx * dx, kind=KIND_FLUID)
     walls = np.vstack([lattice(0.0, -3 * dx, period, 0.0, dx), lattice(0.0, L, period, L + 3 * dx, dx)])
