@@ -98,11 +98,13 @@ def wrap_positions(pos, x_lo, period):
 
 
 @nb.njit(cache=True, parallel=True)
-def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, h, cubic, period, grad_out):
+def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, srho, svol, fs, fsn, h, cubic, period, grad_out):
     """Renormalised density gradient <grad rho>^L_i = sum (rho_j - rho_i) L_i grad_i W_ij V_j,
-    L_i = (sum r_ji (x) grad_i W_ij V_j)^-1, same phase only (Antuono et al. 2012,
-    Comput. Phys. Commun. 183, 2570, eq. 8).  det A = 1 in a full neighbourhood; where
-    det A < DET_MIN the gradient is set to zero."""
+    L_i = (sum r_ji (x) grad_i W_ij V_j)^-1, over fluid j of the same phase and solid j with
+    their Adami densities (eq. 8, from the last wall pass), so that a particle beside a wall
+    sees a full neighbourhood (Antuono et al. 2012, Comput. Phys. Commun. 183, 2570, eq. 8;
+    the walls' share as in Antuono et al. 2010's delta-SPH with ghost particles).  det A = 1
+    in a full neighbourhood; where det A < DET_MIN (a free surface) the gradient is zero."""
     supp2 = 4.0 * h * h
     for i in nb.prange(fpos.shape[0]):
         xi = fpos[i, 0]
@@ -126,6 +128,23 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, h, cubic, period, g
             wx = f * dx
             wz = f * dz
             d = frho[j] - frho[i]
+            gx += d * wx
+            gz += d * wz
+            a11 -= dx * wx
+            a12 -= dx * wz
+            a21 -= dz * wx
+            a22 -= dz * wz
+        for n in range(fsn[i]):
+            j = fs[i, n]
+            dx = _wrap(xi - spos[j, 0], period)
+            dz = zi - spos[j, 1]
+            r2 = dx * dx + dz * dz
+            if r2 >= supp2:
+                continue
+            f = kernel_f(np.sqrt(r2) / h, h, cubic) * svol[j]
+            wx = f * dx
+            wz = f * dz
+            d = srho[j] - frho[i]
             gx += d * wx
             gz += d * wz
             a11 -= dx * wx

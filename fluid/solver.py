@@ -297,8 +297,8 @@ class FluidSolver:
         f, s, nb_ = self.fluid, self.solid, self.nbh
         h, cubic = self.opt.h, self.cubic
         if self.rho_grad is not None:
-            density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.count, h, cubic, self.period,
-                                  self.rho_grad)
+            density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.count,
+                                  s.pos, s.rho, s.vol, nb_.fs.index, nb_.fs.count, h, cubic, self.period, self.rho_grad)
         continuity_pass(
             f.pos, f.vel, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.count,
             s.pos, s.vel, s.vol, nb_.fs.index, nb_.fs.count,

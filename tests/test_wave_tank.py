@@ -118,11 +118,11 @@ def _still_tank_max_speed(p: Params, t_settle: float) -> float:
     return worst
 
 
-@pytest.mark.xfail(strict=True, reason="reaches 1.24 % of sqrt(g d) at dx = 0.02 m: the piston's wall particles "
-                   "above the still water drive its free-surface corner (0.020 m/s; 0.007 m/s with them cut at the "
-                   "water line), and the Antuono density gradient falls back to Molteni-Colagrossi for the fluid "
-                   "next to the bed (det A < DET_MIN = 0.5), which drives a flow along the beach's toe that grows "
-                   "to 0.019 m/s at 1 s (gone with DET_MIN = 0.05): both in the engine (issue 11, part 4)")
+@pytest.mark.xfail(strict=True, reason="reaches 1.04 % of sqrt(g d) at dx = 0.02 m, at t = 0.1 s: the piston's "
+                   "wall particles above the still water drive its free-surface corner (0.017 m/s at 0.1 s, decaying "
+                   "to 0.007 m/s by 0.2 s; 0.007 m/s with them cut at the water line); the flow along the beach's toe "
+                   "that grew to 0.019 m/s at 1 s is gone since the walls take part in the Antuono gradient "
+                   "(issue 11, part 4)")
 def test_still_tank_stays_at_rest():
     """The wave tank with its piston held still for 1 s keeps every fluid speed below 1 % of
     sqrt(g d) after the first 0.1 s (issue 11, part 4)."""
