@@ -97,6 +97,15 @@ def wrap_positions(pos, x_lo, period):
         pos[i, 0] = x_lo + (pos[i, 0] - x_lo) % period
 
 
+@nb.njit(cache=True, inline="always")
+def _gradient_terms(dx, dz, fv, d):
+    """One neighbour's share of the renormalised gradient: (d grad W V)_x, _z and the
+    entries r_a (grad W V)_b of A (before their sign), with fv = F V_j and d = rho_j - rho_i."""
+    wx = fv * dx
+    wz = fv * dz
+    return d * wx, d * wz, dx * wx, dx * wz, dz * wx, dz * wz
+
+
 @nb.njit(cache=True, parallel=True)
 def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, srho, svol, fs, fsn, h, cubic, period, grad_out):
     """Renormalised density gradient <grad rho>^L_i = sum (rho_j - rho_i) L_i grad_i W_ij V_j,
@@ -124,16 +133,13 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, srho, svol, f
             r2 = dx * dx + dz * dz
             if r2 >= supp2:
                 continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic) * fvol[j]
-            wx = f * dx
-            wz = f * dz
-            d = frho[j] - frho[i]
-            gx += d * wx
-            gz += d * wz
-            a11 -= dx * wx
-            a12 -= dx * wz
-            a21 -= dz * wx
-            a22 -= dz * wz
+            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) / h, h, cubic) * fvol[j], frho[j] - frho[i])
+            gx += t[0]
+            gz += t[1]
+            a11 -= t[2]
+            a12 -= t[3]
+            a21 -= t[4]
+            a22 -= t[5]
         for n in range(fsn[i]):
             j = fs[i, n]
             dx = _wrap(xi - spos[j, 0], period)
@@ -141,16 +147,13 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, srho, svol, f
             r2 = dx * dx + dz * dz
             if r2 >= supp2:
                 continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic) * svol[j]
-            wx = f * dx
-            wz = f * dz
-            d = srho[j] - frho[i]
-            gx += d * wx
-            gz += d * wz
-            a11 -= dx * wx
-            a12 -= dx * wz
-            a21 -= dz * wx
-            a22 -= dz * wz
+            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) / h, h, cubic) * svol[j], srho[j] - frho[i])
+            gx += t[0]
+            gz += t[1]
+            a11 -= t[2]
+            a12 -= t[3]
+            a21 -= t[4]
+            a22 -= t[5]
         det = a11 * a22 - a12 * a21
         if det > DET_MIN:
             # A_ab = sum r_ji^a gradW^b V_j; the sum above is A^T grad rho
