@@ -77,6 +77,8 @@ class Params(Numerics):
     gauges: str = "2.0,4.0"
     velocity_gauge_x: float = 4.0
     velocity_gauge_z: float = 0.12
+    velocity_array_half_width: float = 0.25
+    velocity_array_count: int = 5
     reflection_x: float = 4.0
     envelope_spacing: float = 0.25
     damping_start: float | None = None
@@ -106,6 +108,11 @@ class Params(Numerics):
         require(all(0 < x < self.flat_length for x in xs) and len(xs) >= 1, "gauges",
                 f"gauge positions {xs} must lie on the flat bed (0, {self.flat_length}) m")
         require(0 < self.velocity_gauge_z < self.depth, "velocity_gauge_z", "must be between bed and still water")
+        require(self.velocity_array_count == 0 or self.velocity_array_count >= 2, "velocity_array_count",
+                f"must be 0 (no array) or at least 2, got {self.velocity_array_count}")
+        require(self.velocity_array_half_width > 0 and all(0 < x < self.flat_length for x in self.velocity_array),
+                "velocity_array_half_width", f"the velocity array {self.velocity_array} m must lie on the flat bed "
+                f"(0, {self.flat_length}) m")
         require(self.damping_start is None or self.flat_length / 2 < self.damping_start < float(self.bed[-1, 0]),
                 "damping_start", f"the damping zone must start beyond the tank's middle and before its end, "
                 f"got {self.damping_start} m")
@@ -133,6 +140,17 @@ class Params(Numerics):
         end = self.flat_length - ENVELOPE_END_GAP
         count = math.floor((end - ENVELOPE_START) / self.envelope_spacing + 1e-9) + 1
         return [round(ENVELOPE_START + n * self.envelope_spacing, 9) for n in range(max(count, 0))]
+
+    @property
+    def velocity_array(self) -> list[float]:
+        """x (m) of the velocity gauges spread over velocity_gauge_x +- velocity_array_half_width at
+        the velocity gauge's height: their mean first-harmonic error is a sturdier figure than one
+        point's, whose reading carries a non-wave velocity at the wave's period (issue 11, part 3)."""
+        n = self.velocity_array_count
+        if n < 2:
+            return []
+        hw = self.velocity_array_half_width
+        return [round(self.velocity_gauge_x - hw + 2 * hw * k / (n - 1), 9) for k in range(n)]
 
     @property
     def gauge_positions(self) -> list[float]:
@@ -192,6 +210,7 @@ def build(p: Params) -> Scene:
     probes += [WaveGauge(f"eta_e{x:g}", x, 0.0, top, 0.25 * dx) for x in p.envelope_positions]
     probes += [VelocityGauge(f"vel_x{p.velocity_gauge_x:g}", p.velocity_gauge_x, p.velocity_gauge_z),
                GroupForce("piston", PISTON_GROUP), MaxSpeed()]
+    probes += [VelocityGauge(f"vel_a{k}", x, p.velocity_gauge_z) for k, x in enumerate(p.velocity_array)]
     params = asdict(p) | {"c0": c0, "still_water_level": level, "stroke_theory": piston.stroke,
                           "wavelength_theory": piston.wavelength,
                           "madsen_e2": piston.second_order_amplitude}
@@ -223,6 +242,25 @@ def _error_range(t, y, T, window, reference: float) -> list[float]:
     ``reference``: the spread the whole-window error sits in (noise, reflection, unsteadiness)."""
     errors = [fit.amplitudes[0] / reference - 1.0 for fit in harmonic_fits_by_window(t, y, T, window)]
     return [float(min(errors)), float(max(errors))]
+
+
+def velocity_array_errors(p: Params, wave, s: dict, window, tt: np.ndarray) -> dict:
+    """Mean and [min, max] over the velocity array of each gauge's first-harmonic error of u and
+    w against ``wave`` at its own x (``{u,w}1_err_stream_array``, ``..._array_range``)."""
+    xs = p.velocity_array
+    if not xs or f"vel_a0_u" not in s:
+        return {}
+    out: dict = {}
+    for comp, idx in (("u", 0), ("w", 1)):
+        errors = []
+        for k, x in enumerate(xs):
+            amp = _harmonics(s["time"], s[f"vel_a{k}_{comp}"], p.T, window)[0][0]
+            ref = _harmonics(tt, np.asarray(wave.velocity(x, p.velocity_gauge_z, tt)[idx]), p.T, None)[0][0]
+            errors.append(amp / ref - 1.0)
+        out[f"{comp}1_err_stream_array"] = float(np.mean(errors))
+        out[f"{comp}1_err_stream_array_range"] = [float(min(errors)), float(max(errors))]
+    out["velocity_array_x"] = xs
+    return out
 
 
 def _wrap(a: float) -> float:
@@ -362,6 +400,7 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
         curves(folder / f"velocity_{comp}.png", f"Wave tank: orbital velocity {comp} (paper Fig. 13)", "t (s)",
                f"{comp} (m/s)", vlines, xlim=(0, p.t_end))
     if enough:
+        out |= velocity_array_errors(p, stream, s, window, tt)
         out |= _reflection(p, piston, stream, s, window, tt)
     out |= _envelope(p, piston, stream, s, folder)
     try:

@@ -165,3 +165,35 @@ def test_velocity_gauge_reads_the_stream_function_on_the_tank_lattice():
               f"phase {dphi:+.4f} rad")
         assert abs(err) < 0.01
         assert abs(dphi) < 0.02
+
+
+def test_velocity_array_averages_out_a_non_wave_velocity_at_the_wave_period():
+    """The array's figure on synthetic records: the stream function's velocities at each gauge
+    give zero error; adding at each gauge a copy of its own w, 30 % as large and shifted by a
+    phase that differs from gauge to gauge (a non-wave velocity at the wave's period, what the
+    point gauge carries, issue 11 part 3), spreads the single gauges' w1 errors over +-30 % while
+    their mean stays within 3 % (|1 + 0.3 e^(i phi)| averages to 1.02 over five phases)."""
+    from studies.wave_tank import steady_window, velocity_array_errors
+
+    p = Params(dx=0.02, t_end=16.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", WaveTheoryWarning)
+        stream = wave_for_piston(p.piston(), "stream", order=p.theory_order)
+    t = np.arange(0.0, p.t_end, 0.01)
+    window = steady_window(p, p.piston())
+    tt = np.linspace(window[0], window[1], 2000)
+    clean, noisy = {"time": t}, {"time": t}
+    for k, x in enumerate(p.velocity_array):
+        u, w = stream.velocity(x, p.velocity_gauge_z, t)
+        phase = 2 * np.pi * k / len(p.velocity_array)
+        clean[f"vel_a{k}_u"], clean[f"vel_a{k}_w"] = np.asarray(u), np.asarray(w)
+        noisy[f"vel_a{k}_u"] = np.asarray(u)
+        shifted = np.asarray(stream.velocity(x, p.velocity_gauge_z, t + phase * p.T / (2 * np.pi))[1])
+        noisy[f"vel_a{k}_w"] = np.asarray(w) + 0.3 * shifted
+    exact = velocity_array_errors(p, stream, clean, window, tt)
+    assert abs(exact["u1_err_stream_array"]) < 1e-5 and abs(exact["w1_err_stream_array"]) < 1e-5  # the fit's resolution
+    got = velocity_array_errors(p, stream, noisy, window, tt)
+    lo, hi = got["w1_err_stream_array_range"]
+    print(f"w1 error: mean {got['w1_err_stream_array']:+.4f}, single gauges {lo:+.3f} to {hi:+.3f}")
+    assert lo < -0.2 and hi > 0.2
+    assert abs(got["w1_err_stream_array"]) < 0.03
