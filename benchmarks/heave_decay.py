@@ -1,0 +1,82 @@
+"""Free heave decay of the section-3.5 box (0.3 x 0.2 m, 500 kg/m^3) released above its
+draft in still water 0.4 m deep (issue 9): natural period and damping ratio.
+
+    python benchmarks/heave_decay.py [--dx 0.01] [--lift 0.02] [--t-end 3] [--dofs heave]
+
+The box (group 0 of studies.box_tank.box_in_tank, rigid body solver, explicit coupling)
+is released ``lift`` m above equilibrium; its heave z(t) - z_eq over the record is fitted
+with a damped oscillation A exp(-zeta omega_n t) cos(omega_d t + phi) + c (least squares),
+which gives the damped period T_d = 2 pi / omega_d and the damping ratio zeta.  The
+hydrostatic period without added mass, 2 pi sqrt(m / (rho g L)), is printed beside it:
+the ratio (T_d / T_0)^2 - 1 is the added mass over the body's mass that the fluid gives
+(issue 13 compares it with linear potential flow).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import curve_fit
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from bodies import BodySpec  # noqa: E402
+from coupling import BodyParticipant, Scene, Schedule, run_scene  # noqa: E402
+from coupling.output import read_coupling_log  # noqa: E402
+from fluid.probes import GroupForce  # noqa: E402
+from studies.box_tank import BOX_GROUP, box_in_tank  # noqa: E402
+from studies.numerics import Numerics  # noqa: E402
+from studies.tank import RHO_WATER  # noqa: E402
+
+
+def damped(t, a, zeta, omega_n, phi, c):
+    """A exp(-zeta omega_n t) cos(omega_n sqrt(1 - zeta^2) t + phi) + c."""
+    return a * np.exp(-zeta * omega_n * t) * np.cos(omega_n * np.sqrt(max(1 - zeta**2, 1e-12)) * t + phi) + c
+
+
+def fit_decay(t: np.ndarray, z: np.ndarray, omega_guess: float) -> dict:
+    """Damped-oscillation fit of z(t) (m): natural and damped period (s), damping ratio."""
+    p0 = (float(z[0] - z[-1]), 0.1, omega_guess, 0.0, float(z[-1]))
+    (a, zeta, omega_n, phi, c), _ = curve_fit(damped, t, z, p0=p0, maxfev=20000)
+    omega_d = omega_n * math.sqrt(max(1 - zeta**2, 0.0))
+    rms = float(np.sqrt(np.mean((damped(t, a, zeta, omega_n, phi, c) - z) ** 2)))
+    return {"amplitude_m": a, "damping_ratio": zeta, "natural_period_s": 2 * math.pi / omega_n,
+            "damped_period_s": 2 * math.pi / omega_d, "offset_m": c, "fit_rms_m": rms}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dx", type=float, default=0.01)
+    ap.add_argument("--lift", type=float, default=0.02)
+    ap.add_argument("--t-end", type=float, default=3.0)
+    ap.add_argument("--dofs", default="heave", help="free degrees of freedom (bodies.BodySpec dofs)")
+    ap.add_argument("--out", type=Path, default=ROOT / "runs" / "heave_decay")
+    args = ap.parse_args()
+    opt = Numerics(dx=args.dx, delta_form="antuono").fluid_options(0.4)
+    box = box_in_tank(opt, lift=args.lift)
+    spec = BodySpec.box(box.length, box.height, 500.0, centre_of_mass=box.centre, dofs=args.dofs)
+    body = BodyParticipant.from_spec("rigid", spec, name="box")
+    folder = args.out / f"dx_{args.dx:g}"
+    scene = Scene("heave_decay", box.solver, args.t_end, None, {}, [GroupForce("box", BOX_GROUP)],
+                  Schedule(steps=10), participants={BOX_GROUP: body})
+    result = run_scene(scene, folder, progress=True)
+    log = read_coupling_log(folder)
+    t, z = log["time"], log["box_z"] - (box.centre[1] - args.lift)
+    mass = 500.0 * box.length * box.height
+    t0 = 2 * math.pi * math.sqrt(mass / (RHO_WATER * opt.g * box.length))
+    fit = fit_decay(t, z, 2 * math.pi / (1.3 * t0))
+    out = {"dx": args.dx, "lift_m": args.lift, "particles": box.solver.n_particles, "steps": result.n_steps,
+           "wall_s": result.wall_s, "error": result.error, "hydrostatic_period_no_added_mass_s": t0,
+           "added_mass_over_mass": (fit["damped_period_s"] / t0) ** 2 - 1.0, **fit}
+    (folder / "heave_decay.json").write_text(json.dumps(out, indent=2) + "\n")
+    print(json.dumps(out, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
