@@ -6,10 +6,13 @@ draft in still water 0.4 m deep (issue 9): natural period and damping ratio.
 The box (group 0 of studies.box_tank.box_in_tank, rigid body solver, explicit coupling)
 is released ``lift`` m above equilibrium; its heave z(t) - z_eq over the record is fitted
 with a damped oscillation A exp(-zeta omega_n t) cos(omega_d t + phi) + c (least squares),
-which gives the damped period T_d = 2 pi / omega_d and the damping ratio zeta.  The
-hydrostatic period without added mass, 2 pi sqrt(m / (rho g L)), is printed beside it:
-the ratio (T_d / T_0)^2 - 1 is the added mass over the body's mass that the fluid gives
-(issue 13 compares it with linear potential flow).
+which gives the damped period T_d = 2 pi / omega_d and the damping ratio zeta.  In a tank
+W wide the water a box of length L gives up as it sinks raises the level, so the box
+settles L lift / W above its draft in the undisturbed water (the fit's offset c), and its
+hydrostatic stiffness is rho g L W / (W - L); the period without added mass,
+T_0 = 2 pi sqrt(m (W - L) / (rho g L W)), is printed beside it, and (T_d / T_0)^2 - 1 is the
+added mass over the body's mass in this confined tank (issue 13 compares an open-water
+case with linear potential flow).
 """
 from __future__ import annotations
 
@@ -68,10 +71,12 @@ def main() -> int:
     log = read_coupling_log(folder)
     t, z = log["time"], log["box_z"] - (box.centre[1] - args.lift)
     mass = 500.0 * box.length * box.height
-    t0 = 2 * math.pi * math.sqrt(mass / (RHO_WATER * opt.g * box.length))
+    width = 1.2  # m, box_in_tank's default
+    t0 = 2 * math.pi * math.sqrt(mass * (width - box.length) / (RHO_WATER * opt.g * box.length * width))
     fit = fit_decay(t, z, 2 * math.pi / (1.3 * t0))
     out = {"dx": args.dx, "lift_m": args.lift, "particles": box.solver.n_particles, "steps": result.n_steps,
            "wall_s": result.wall_s, "error": result.error, "hydrostatic_period_no_added_mass_s": t0,
+           "offset_expected_m": box.length * args.lift / width,
            "added_mass_over_mass": (fit["damped_period_s"] / t0) ** 2 - 1.0, **fit}
     (folder / "heave_decay.json").write_text(json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
