@@ -126,14 +126,27 @@ def _xdmf_prec(name: str) -> str:
 
 
 def read_series(folder: Path) -> dict[str, np.ndarray]:
-    """The time series of a run folder as arrays, by column name."""
-    with h5py.File(Path(folder) / "run.h5", "r") as f:
-        return {k: f["series"][k][()] for k in f["series"]}
+    """The time series of a run folder as arrays, by column name.  From run.h5, opened without
+    HDF5's file lock so that a run still writing it can be read; where that read fails (caught
+    between the writer's flushes), from probes.csv, which holds the same rows."""
+    try:
+        with h5py.File(Path(folder) / "run.h5", "r", locking=False) as f:
+            series = {k: f["series"][k][()] for k in f["series"]}
+        if series and min(v.size for v in series.values()) == max(v.size for v in series.values()):
+            return series
+    except (OSError, KeyError):
+        pass
+    path = Path(folder) / "probes.csv"
+    with open(path) as fh:
+        header = fh.readline().strip().split(",")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2, invalid_raise=False)
+    return {h: data[:, k] for k, h in enumerate(header)}
 
 
 def read_snapshot(folder: Path, t: float) -> dict[str, np.ndarray | float]:
-    """Arrays of the snapshot nearest to time t (s), with its ``time``."""
-    with h5py.File(Path(folder) / "run.h5", "r") as f:
+    """Arrays of the snapshot nearest to time t (s), with its ``time`` (run.h5 opened without
+    HDF5's file lock, as ``read_series``)."""
+    with h5py.File(Path(folder) / "run.h5", "r", locking=False) as f:
         snaps = f["snapshots"]
         keys = list(snaps)
         if not keys:

@@ -11,7 +11,9 @@ from coupling import RunResult, Scene
 @dataclass(frozen=True)
 class Study:
     """A runnable benchmark: its parameters, the scene builder, and the report
-    that turns a finished run into figures (summary keys) and plots."""
+    that turns a finished run into figures (summary keys) and plots; ``prepare``, where
+    given, readies the parameters for a run into a folder before the build (e.g. exports
+    a body's FMU into it) and returns them."""
 
     name: str
     description: str
@@ -19,12 +21,14 @@ class Study:
     build: Callable[[Any], Scene]
     report: Callable[[Any, Scene, RunResult, Path], dict]
     quick: dict
+    prepare: Callable[[Any, Path], Any] | None = None
 
 
 def all_studies() -> dict[str, Study]:
-    from . import dam_break, dam_break_front, hydrostatic, wave_tank
+    from . import dam_break, dam_break_front, floating_box, hydrostatic, submerged_structure, wave_tank
 
-    studies = [hydrostatic.STUDY, dam_break.STUDY, dam_break_front.STUDY, wave_tank.STUDY, wave_tank.STUDY_FB]
+    studies = [hydrostatic.STUDY, dam_break.STUDY, dam_break_front.STUDY, wave_tank.STUDY, wave_tank.STUDY_FB,
+               submerged_structure.STUDY, floating_box.STUDY]
     return {s.name: s for s in studies}
 
 

@@ -147,7 +147,73 @@ class Params(Numerics):
         return np.array([[-0.5, 0.0], [self.flat_length, 0.0], [x_end, rise]])
 
 
-def build(p: Params) -> Scene:
+@dataclass(frozen=True)
+class TankSolid:
+    """A rectangular solid of the tank, [x0, x1] x [z0, z1] (m), filled with particles (a
+    solid group of its own): a beam on the bed, a floating box.  ``reference`` (m) is the
+    group's reference point (a body's centre of mass: the fluid's moments are about it).
+    Its particles fill the rectangle on a lattice of its own, round(side / dx) a side, so its
+    faces are where they are asked to be; each particle's volume is its cell's.
+    The fluid particles within dx/4 of the rectangle are removed (a face between lattice
+    lines leaves a gap of up to 1.5 dx rather than two particles dx/2 apart)."""
+
+    name: str
+    x0: float
+    z0: float
+    x1: float
+    z1: float
+    reference: tuple[float, float]
+
+    def __post_init__(self) -> None:
+        if not (self.x1 > self.x0 and self.z1 > self.z0):
+            raise ValueError(f"{self.name}: empty rectangle [{self.x0}, {self.x1}] x [{self.z0}, {self.z1}] m")
+
+    def particles(self, dx: float) -> tuple[np.ndarray, float, tuple[float, float]]:
+        """(positions (n, 2) m, particle volume m^2, the spacings used (sx, sz) m)."""
+        nx = max(1, math.floor((self.x1 - self.x0) / dx + 0.5 + 1e-6))  # halves round up
+        nz = max(1, math.floor((self.z1 - self.z0) / dx + 0.5 + 1e-6))
+        sx, sz = (self.x1 - self.x0) / nx, (self.z1 - self.z0) / nz
+        xs = self.x0 + (np.arange(nx) + 0.5) * sx
+        zs = self.z0 + (np.arange(nz) + 0.5) * sz
+        xx, zz = np.meshgrid(xs, zs)
+        return np.column_stack([xx.ravel(), zz.ravel()]), sx * sz, (sx, sz)
+
+    def covers(self, pts: np.ndarray, margin: float) -> np.ndarray:
+        """Mask of the points inside the rectangle grown by ``margin`` (m)."""
+        return ((pts[:, 0] > self.x0 - margin) & (pts[:, 0] < self.x1 + margin)
+                & (pts[:, 1] > self.z0 - margin) & (pts[:, 1] < self.z1 + margin))
+
+
+@dataclass
+class Tank:
+    """The built wave tank: the fluid solver, the piston's motion and participant, the
+    tank's probes (gauges, reflection array, envelope line, velocity gauge, piston force),
+    the run parameters and dt (s, None: eqs. 17-19); ``groups``: the solid group of each
+    TankSolid by name (the piston is PISTON_GROUP)."""
+
+    solver: FluidSolver
+    piston: PistonMotion
+    participants: dict
+    probes: list
+    params: dict
+    dt: float | None
+    groups: dict[str, int]
+    top: float
+
+    def scene(self, name: str, p: Params, participants: dict | None = None, probes: list | None = None,
+              snapshot_times: tuple[float, ...] | None = None, **scene_options) -> Scene:
+        """The Scene of this tank, with further ``participants`` (by group) and ``probes``."""
+        times = (p.snapshot_time,) if snapshot_times is None else tuple(snapshot_times)
+        return Scene(name, self.solver, p.t_end, self.dt, self.params, self.probes + list(probes or []),
+                     Schedule(interval=p.probe_interval), Schedule(interval=p.snapshot_interval),
+                     snapshot_times=times, participants=self.participants | dict(participants or {}), cfl=p.cfl,
+                     **scene_options)
+
+
+def build_tank(p: Params, solids: tuple[TankSolid, ...] = (), gauge_skip: tuple[float, float] | None = None) -> Tank:
+    """The paper's wave tank (Fig. 11) for parameters ``p``, with ``solids`` (beams, boxes) as
+    solid groups 1, 2, ... carved out of the water.  ``gauge_skip`` (x0, x1) (m): envelope
+    gauges in that range are left out (a gauge through a floating body reads the body)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", WaveTheoryWarning)
         piston = p.piston()
@@ -160,31 +226,49 @@ def build(p: Params) -> Scene:
     bed = p.bed
     x_end = float(bed[-1, 0])
     fp = water_above_bed(bed, 0.0, x_end, p.depth, dx)
+    for solid in solids:
+        fp = fp[~solid.covers(fp, 0.25 * dx)]
     fluid = ParticleSet.build(fp, rho=hydrostatic_density(fp[:, 1], p.depth, eos, p.g), vol=dx * dx, kind=KIND_FLUID)
     top = p.depth + p.freeboard
     walls = np.vstack([bed_walls(bed, dx, 3), lattice(x_end, -3 * dx, x_end + 3 * dx, top, dx)])
     pist = lattice(-3 * dx, 0.0, 0.0, top, dx)
-    solid = ParticleSet.concat([
-        ParticleSet.build(walls, rho=eos.rho0, vol=dx * dx, kind=KIND_WALL, first_ident=fluid.n),
-        ParticleSet.build(pist, rho=eos.rho0, vol=dx * dx, kind=KIND_MOVING, group=PISTON_GROUP,
-                          first_ident=fluid.n + walls.shape[0]),
-    ])
-    solver = FluidSolver(fluid, solid, opt, (-0.6, -4 * dx), (x_end + 4 * dx, top + 0.7),
-                         group_centres={PISTON_GROUP: (0.0, 0.0)})
+    sets = [ParticleSet.build(walls, rho=eos.rho0, vol=dx * dx, kind=KIND_WALL, first_ident=fluid.n),
+            ParticleSet.build(pist, rho=eos.rho0, vol=dx * dx, kind=KIND_MOVING, group=PISTON_GROUP,
+                              first_ident=fluid.n + walls.shape[0])]
+    centres = {PISTON_GROUP: (0.0, 0.0)}
+    groups: dict[str, int] = {}
+    ident = fluid.n + walls.shape[0] + pist.shape[0]
+    extra: dict = {}
+    for g, solid in enumerate(solids, start=PISTON_GROUP + 1):
+        pts, vol, spacing = solid.particles(dx)
+        sets.append(ParticleSet.build(pts, rho=eos.rho0, vol=vol, kind=KIND_MOVING, group=g, first_ident=ident))
+        ident += pts.shape[0]
+        centres[g] = (float(solid.reference[0]), float(solid.reference[1]))
+        groups[solid.name] = g
+        extra[f"{solid.name}_particle_spacing"] = list(spacing)
+        extra[f"{solid.name}_particles"] = int(pts.shape[0])
+    solid_set = ParticleSet.concat(sets)
+    solver = FluidSolver(fluid, solid_set, opt, (-0.6, -4 * dx), (x_end + 4 * dx, top + 0.7),
+                         group_centres=centres, group_angles={g: 0.0 for g in centres})
     motion = PrescribedMotion((0.0, 0.0), lambda t: (piston.position(t), piston.velocity(t), piston.acceleration(t)))
     probes = [WaveGauge(f"eta_x{x:g}", x, 0.0, top, 0.25 * dx) for x in p.gauge_positions]
     probes += [WaveGauge(f"eta_r{n}", x, 0.0, top, 0.25 * dx)
                for n, x in enumerate(p.reflection_array(piston.wavelength), start=1)]
-    probes += [WaveGauge(f"eta_e{x:g}", x, 0.0, top, 0.25 * dx) for x in p.envelope_positions]
+    skip = gauge_skip or (np.inf, -np.inf)
+    probes += [WaveGauge(f"eta_e{x:g}", x, 0.0, top, 0.25 * dx) for x in p.envelope_positions
+               if not skip[0] <= x <= skip[1]]
     probes += [VelocityGauge(f"vel_x{p.velocity_gauge_x:g}", p.velocity_gauge_x, p.velocity_gauge_z),
                GroupForce("piston", PISTON_GROUP), MaxSpeed()]
     params = asdict(p) | {"c0": c0, "stroke_theory": piston.stroke, "wavelength_theory": piston.wavelength,
-                          "madsen_e2": piston.second_order_amplitude}
+                          "madsen_e2": piston.second_order_amplitude} | extra
     dt = p.time_step(PAPER_DT, PAPER_DX)
     params["dt_used"] = dt
-    return Scene("wave_tank", solver, p.t_end, dt, params, probes, Schedule(interval=p.probe_interval),
-                 Schedule(interval=p.snapshot_interval), snapshot_times=(p.snapshot_time,),
-                 participants={PISTON_GROUP: motion}, cfl=p.cfl)
+    return Tank(solver, piston, {PISTON_GROUP: motion}, probes, params, dt, groups, top)
+
+
+def build(p: Params) -> Scene:
+    """The wave tank alone (Fig. 11 without the structure)."""
+    return build_tank(p).scene("wave_tank", p)
 
 
 def steady_window(p: Params, piston: PistonMotion, farthest: float | None = None,
@@ -286,7 +370,7 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
         stokes = wave_for_piston(piston, "stokes2")
     s = read_series(folder)
     t = s["time"]
-    window = steady_window(p, piston)
+    window = steady_window(p, piston, t_last=min(p.t_end, float(t[-1])))  # a partial run: what it reached
     out: dict = {"wavelength_theory": piston.wavelength, "stroke_theory": piston.stroke, "H_target": p.H,
                  "T_target": p.T, "steady_window_s": list(window),
                  "steady_window_reason": ("from two periods after the ramped wave train reached the farthest gauge "

@@ -1,0 +1,305 @@
+"""A freely floating box in regular waves (the paper's section 3.5, Figs. 20-23; the
+experiment of Ren, He, Dong & Wen 2015, Applied Ocean Research 50, 1-12).
+
+The floating-box wave tank (wave_tank.FloatingBoxTankParams: d = 0.4 m, H = 0.1 m, T = 1.2 s,
+Madsen second-order piston, eq. 23, flat bed 4.8 m, 1:4 beach), built by the wave tank's
+own builder (wave_tank.build_tank), with a box 0.3 x 0.2 m of 500 kg/m^3, free in surge,
+heave and pitch, its centre of mass 1.8 m from the piston at the still-water line (draft
+0.1 m).  The box is a solid group filled with particles whose reference point is its centre
+of mass; any body solver of ``bodies`` drives it (``body_solver``) through the coupling
+layer's explicit or implicit scheme (``coupling``).
+
+Time alignment.  The experiment's record (studies/reference_data/floating_box) is on the
+clock of DualSPHysics' case 12_FloatingWaves: t = 0 is its paddle's start, its piston 1.8 m
+from the box's initial centre, as here.  Our piston starts at t = 0 with the same phase
+(eq. 23 with delta_0 = 0), so where both paddles start alike the two clocks agree and no
+shift is applied (``time_shift`` = 0, the default).  That needs the start-up alike too: the
+record is at full amplitude from its first sample (t = 1.81 s: 15 deg of pitch at 2.3 s),
+while a wave train started with a ramp of two periods would reach the box only at
+ramp + x / c_g = 2.4 + 1.6 = 4.0 s; so the numerical case started its paddle without a ramp,
+and so does this study by default (``ramp_periods`` = 0).  The report checks the alignment
+two ways: the arrival of the wave front at the box (the first mm of heave) against the
+linear group-velocity front x / c_g, and the shift that best lays our heave and pitch on the
+experiment's (``best_shift``, searched within +-T/2), which should be small against T.
+"""
+from __future__ import annotations
+
+import math
+import tempfile
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from bodies import SOLVERS, BodySpec
+from bodies.factory import resolve_solver_class
+from coupling import BodyParticipant, RunResult, Scene
+from coupling.output import read_series, read_snapshot
+from fluid.probes import GroupForce
+from wavemaker import WaveTheoryWarning, group_velocity
+
+from . import wave_tank
+from .motion_analysis import best_shift, drift_velocity, front_arrival, rms_error, trend_and_harmonics, whole_periods
+from .params import ParameterError, require
+from .plots import curves, particles
+from .registry import Study
+from .tank import RHO_WATER
+from .wave_tank import FloatingBoxTankParams, TankSolid, build_tank
+
+REFERENCE = Path(__file__).parent / "reference_data" / "floating_box" / "ren2015_exp_motion.csv"
+REFERENCE_SOURCE = ("experiment, Ren et al. (2015), as shipped with DualSPHysics v5.2 case 12_FloatingWaves "
+                    "(EXP_FloatingWavesVal2_Ren_et_al_2005.ods)")
+PITCH_SIGN = -1.0
+"""The experiment's roll (deg) = PITCH_SIGN x our theta (deg).  DualSPHysics' 2D plane is x-z
+and its angle is about +y (right-handed: y = z x x points into the page when x points right
+and z up), i.e. positive clockwise as drawn; our theta is counter-clockwise (+x towards +z)."""
+FRONT_THRESHOLD = 1e-3  # m of heave: the wave front has reached the box
+
+
+@dataclass
+class Params(FloatingBoxTankParams):
+    """The floating box of Ren et al. (2015) in the floating-box tank (lengths m, times s).
+
+    box_x: initial centre of mass from the piston's rest face; box_length x box_height,
+    box_density (kg/m^3): a uniform box at its Archimedes draft box_height box_density / 1000,
+    its centre of mass at the still-water line for 500 kg/m^3.  body_solver: rigid | pymunk |
+    fmu | package.module:Class (bodies.make_solver); fmu_path: the FMU for "fmu" (default:
+    the box exported by bodies.fmu_export into the run folder, or a temporary folder outside
+    a run).  coupling: explicit | implicit (coupling.schemes), with coupling_tol and
+    coupling_max_iterations for implicit.  ramp_periods 0: the paddle starts at full stroke,
+    as the experiment's clock requires (see the module's docstring); time_shift (s): added
+    to our clock before comparing with the record (0: the clocks agree).
+    pressure_snapshots: times (s) of the P* = P / (rho g d) snapshots."""
+
+    box_x: float = 1.8
+    box_length: float = 0.3
+    box_height: float = 0.2
+    box_density: float = 500.0
+    body_solver: str = "rigid"
+    fmu_path: str | None = None
+    coupling: str = "explicit"
+    coupling_tol: float = 1e-6
+    coupling_max_iterations: int = 30
+    ramp_periods: float = 0.0
+    time_shift: float = 0.0
+    gauges: str = "1.2,3.6"
+    velocity_gauge_x: float = 1.2
+    envelope_spacing: float = 0.0
+    t_end: float = 9.0
+    snapshot_time: float = 6.0
+    pressure_snapshots: str = "6.0,6.6"
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        name = self.body_solver
+        require(name in SOLVERS or ":" in name, "body_solver",
+                f"unknown body solver {name!r}: use {', '.join(SOLVERS)} or an import path package.module:Class")
+        if name not in SOLVERS:
+            try:
+                resolve_solver_class(name)
+            except ValueError as err:
+                raise ParameterError(f"body_solver: {err}") from None
+        require(self.fmu_path is None or name == "fmu", "fmu_path", f"is for body_solver=fmu, not {name!r}")
+        require(self.fmu_path is None or Path(self.fmu_path).is_file(), "fmu_path", f"no file {self.fmu_path!r}")
+        require(self.coupling in ("explicit", "implicit"), "coupling",
+                f"must be 'explicit' or 'implicit', got {self.coupling!r}")
+        require(self.coupling_tol > 0, "coupling_tol", f"must be positive, got {self.coupling_tol}")
+        require(self.coupling_max_iterations >= 1, "coupling_max_iterations", "must be at least 1")
+        require(self.box_density > 0, "box_density", f"must be positive (kg/m^3), got {self.box_density}")
+        require(self.box_density < RHO_WATER, "box_density",
+                f"{self.box_density} kg/m^3 does not float in water of {RHO_WATER} kg/m^3")
+        require(self.box_length > 0, "box_length", f"must be positive (m), got {self.box_length}")
+        require(self.box_height > 0, "box_height", f"must be positive (m), got {self.box_height}")
+        require(min(self.box_length, self.box_height) >= 3 * self.dx, "dx",
+                f"{self.dx} m gives fewer than 3 particles across the box ({self.box_length} x {self.box_height} m)")
+        require(self.draft < self.depth - 2 * self.dx, "box_height",
+                f"the box's draft {self.draft:.3g} m reaches the bed (depth {self.depth} m): it is not afloat")
+        x0, x1 = self.box_x - 0.5 * self.box_length, self.box_x + 0.5 * self.box_length
+        reach = self.H + 3 * self.dx  # the piston's excursion is below H here (S0 = 0.081 m)
+        require(x0 > reach and x1 < self.flat_length, "box_x",
+                f"the box [{x0:.3g}, {x1:.3g}] m must lie in the water over the flat bed, clear of the piston "
+                f"({reach:.3g}, {self.flat_length}) m")
+        require(all(0.0 < t for t in self.snapshot_times), "pressure_snapshots", "times must be positive (s)")
+
+    @property
+    def draft(self) -> float:
+        """Archimedes draft (m) of the box."""
+        return self.box_height * self.box_density / RHO_WATER
+
+    @property
+    def box_rest(self) -> tuple[float, float]:
+        """Initial centre of mass (m): box_x, and the draft's box centre height."""
+        return (self.box_x, self.depth - self.draft + 0.5 * self.box_height)
+
+    @property
+    def snapshot_times(self) -> tuple[float, ...]:
+        try:
+            return tuple(float(v) for v in self.pressure_snapshots.split(",") if v.strip())
+        except ValueError:
+            raise ParameterError(f"pressure_snapshots: expected comma-separated times (s), "
+                                 f"got {self.pressure_snapshots!r}") from None
+
+    def spec(self) -> BodySpec:
+        """The box's BodySpec: mass and inertia per metre of span, free in surge, heave, pitch."""
+        return BodySpec.box(self.box_length, self.box_height, self.box_density, centre_of_mass=self.box_rest,
+                            dofs="all", gravity=self.g)
+
+
+def export_box_fmu(p: Params, folder: Path) -> Path:
+    """The box's body model (p.spec()) exported as an FMI 2.0 FMU at folder/box.fmu by the
+    project's exporter (bodies.fmu_export: CasADi C code, compiled with gcc)."""
+    from bodies.fmu_export import export_fmu
+
+    return export_fmu(p.spec(), Path(folder) / "box.fmu")
+
+
+def prepare(p: Params, folder: Path) -> Params:
+    """Before a run into ``folder``: for body_solver=fmu without fmu_path, export the box's
+    FMU into the run folder and point fmu_path at it."""
+    if p.body_solver == "fmu" and p.fmu_path is None:
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        p.fmu_path = str(export_box_fmu(p, Path(folder)))
+    return p
+
+
+def build(p: Params) -> Scene:
+    """The tank with the box as solid group 1, driven by p.body_solver through p.coupling."""
+    L, H = p.box_length, p.box_height
+    cx, cz = p.box_rest
+    solid = TankSolid("box", cx - 0.5 * L, cz - 0.5 * H, cx + 0.5 * L, cz + 0.5 * H, (cx, cz))
+    h = p.h_factor * p.dx
+    tank = build_tank(p, (solid,), gauge_skip=(solid.x0 - 2 * h, solid.x1 + 2 * h))
+    g = tank.groups["box"]
+    options: dict = {}
+    if p.body_solver == "fmu":
+        path = p.fmu_path or str(export_box_fmu(p, Path(tempfile.mkdtemp(prefix="oceansph_box_"))))
+        options["path"] = path
+        tank.params["fmu_used"] = path
+    body = BodyParticipant.from_spec(p.body_solver, p.spec(), name="box", **options)
+    spec = p.spec()
+    tank.params |= {"study": "floating_box", "box_mass": spec.mass, "box_inertia": spec.inertia,
+                    "box_rest": list(p.box_rest), "draft": p.draft}
+    coupling_options = ({"tol": p.coupling_tol, "max_iterations": p.coupling_max_iterations}
+                        if p.coupling == "implicit" else {})
+    return tank.scene("floating_box", p, participants={g: body}, probes=[GroupForce("box", g)],
+                      snapshot_times=p.snapshot_times + (p.snapshot_time,), coupling=p.coupling,
+                      coupling_options=coupling_options)
+
+
+def read_experiment(path: Path = REFERENCE) -> dict[str, np.ndarray]:
+    """The record: time (s), surge and heave (m, displacements of the centre of mass from its
+    initial position), pitch (deg, the record's roll: PITCH_SIGN x our theta)."""
+    d = np.loadtxt(path, delimiter=",", skiprows=1)
+    return {"time": d[:, 0], "surge": d[:, 1], "heave": d[:, 2], "pitch": d[:, 3]}
+
+
+def motions(p: Params, s: dict) -> dict[str, np.ndarray]:
+    """Our surge, heave (m, from the initial centre of mass) and pitch (deg, in the record's
+    sign) against time (s) on the record's clock (t + time_shift)."""
+    x0, z0 = p.box_rest
+    return {"time": s["time"] + p.time_shift, "surge": s["box_x"] - x0, "heave": s["box_z"] - z0,
+            "pitch": PITCH_SIGN * np.degrees(s["box_theta"])}
+
+
+def compare(p: Params, sim: dict, exp: dict) -> dict:
+    """Figures of our motion against the record (see the module's docstring): rms errors over
+    the record, the best shifts, the heave (and pitch) first-harmonic amplitude error over the
+    steady part, the surge drift velocity against the experiment's, the front's arrival."""
+    t, te = sim["time"], exp["time"]
+    out: dict = {}
+    end = min(float(t[-1]), float(te[-1]))
+    record = (float(te[0]), end)
+    out["record_window_s"] = list(record)
+    if end - te[0] < p.T:
+        out["motion_analysis"] = f"the run ends at {t[-1]:.3g} s, before a period of the record (from {te[0]:.3g} s)"
+        return out
+    for m in ("surge", "heave", "pitch"):
+        out[f"{m}_rms_err"] = rms_error(te, exp[m], t, sim[m], 0.0, record)
+        shift = best_shift(te, exp[m], t, sim[m], 0.5 * p.T, window=record)
+        out[f"{m}_best_shift_s"] = shift
+        out[f"{m}_rms_err_best_shift"] = rms_error(te, exp[m], t, sim[m], shift, record)
+        a = np.interp(te[(te <= end)], t, sim[m])
+        b = exp[m][te <= end]
+        out[f"{m}_correlation"] = float(np.corrcoef(a, b)[0, 1]) if a.size > 2 else float("nan")
+    # the record's surge starts at -0.10 m: its zero may not be the box's rest place
+    diff = np.interp(te[te <= end], t, sim["surge"]) - exp["surge"][te <= end]
+    out["surge_mean_offset"] = float(diff.mean())
+    out["surge_rms_err_offset_removed"] = float(np.sqrt(np.mean((diff - diff.mean()) ** 2)))
+    out["units"] = "surge and heave m, pitch deg, shifts s (t_exp = t_sim + shift)"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", WaveTheoryWarning)
+        cg = float(group_velocity(p.T, p.depth, p.g))
+    front_x = p.box_x - 0.5 * p.box_length
+    out["front_arrival_heave_s"] = front_arrival(t, sim["heave"], FRONT_THRESHOLD)
+    out["front_arrival_linear_s"] = p.ramp_periods * p.T + front_x / cg
+    out["front_arrival_note"] = (f"first {FRONT_THRESHOLD * 1e3:g} mm of heave against ramp + x / c_g to the box's "
+                                 f"weather face (x = {front_x:g} m, c_g = {cg:.3f} m/s); the record's first sample "
+                                 f"({te[0]:.2f} s) already shows the motion at full amplitude")
+    steady0 = max(float(te[0]), p.ramp_periods * p.T + p.box_x / cg + 2 * p.T)
+    window = whole_periods(steady0, end, p.T)
+    out["steady_window_s"] = list(window)
+    if window[1] - window[0] >= 2 * p.T:
+        for m in ("heave", "pitch", "surge"):
+            a_sim = trend_and_harmonics(t, sim[m], p.T, window)[2]
+            a_exp = trend_and_harmonics(te, exp[m], p.T, window)[2]
+            out[f"{m}_a1"], out[f"{m}_a1_exp"] = a_sim, a_exp
+            out[f"{m}_amplitude_err"] = a_sim / a_exp - 1.0
+    else:
+        out["amplitude_analysis"] = f"steady window {window} s shorter than two periods"
+    drift_window = whole_periods(float(te[0]), end, p.T)
+    out["drift_window_s"] = list(drift_window)
+    if drift_window[1] - drift_window[0] >= p.T:
+        v_sim = drift_velocity(t, sim["surge"], p.T, drift_window)
+        v_exp = drift_velocity(te, exp["surge"], p.T, drift_window)
+        out["surge_drift_velocity"], out["surge_drift_velocity_exp"] = v_sim, v_exp
+        out["surge_drift_err"] = v_sim / v_exp - 1.0
+    return out
+
+
+def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
+    s = read_series(folder)
+    sim = motions(p, s)
+    exp = read_experiment()
+    out = compare(p, sim, exp)
+    label = f"SPH, dx = {p.dx} m, {p.body_solver} + {p.coupling}"
+    shift_note = "" if p.time_shift == 0 else f", shifted by {p.time_shift:+.3f} s"
+    for m, unit, fig in (("heave", "m", 21), ("surge", "m", 22), ("pitch", "deg", 23)):
+        curves(folder / f"{m}.png", f"Floating box: {m} (paper Fig. {fig})", "t (s)", f"{m} ({unit})",
+               [{"x": sim["time"], "y": sim[m], "label": label + shift_note, "color": "C0"},
+                {"x": exp["time"], "y": exp[m], "label": REFERENCE_SOURCE, "style": "o", "color": "k"}],
+               xlim=(0.0, max(p.t_end, float(exp["time"][-1]))))
+    curves(folder / "box_loads.png", "Floating box: fluid load on the box", "t (s)", "N/m, N m/m",
+           [{"x": s["time"], "y": s["box_fx"], "label": "Fx (N/m)"},
+            {"x": s["time"], "y": s["box_fz"], "label": "Fz (N/m)"},
+            {"x": s["time"], "y": s["box_my"], "label": "My about the centre of mass (N m/m)"}])
+    scale = RHO_WATER * p.g * p.depth
+    made = []
+    for t_snap in p.snapshot_times:
+        try:
+            snap = read_snapshot(folder, t_snap)
+        except ValueError:
+            break
+        if abs(snap["time"] - t_snap) > 0.05:
+            continue
+        name = f"pressure_t{t_snap:g}.png"
+        particles(folder / name, snap, "p", "Floating box: P* = P / (rho g d) (paper Fig. 24)", "P*", p.dx,
+                  scale=scale, xlim=(p.box_x - 1.0, p.box_x + 1.0), ylim=(-0.05, p.depth + 0.3), vmin=-0.1,
+                  vmax=1.2)
+        made.append(name)
+    out["pressure_snapshots"] = made
+    try:
+        tank = wave_tank.report(p, scene, result, folder)
+        out |= {f"tank_{k}": v for k, v in tank.items() if not isinstance(v, (list, dict)) or k.endswith("_s")}
+    except Exception as err:  # the tank's figures are a side show here
+        out["tank_report_error"] = f"{type(err).__name__}: {err}"
+    out["time_alignment"] = ("no shift (time_shift = 0): the record's t = 0 is the paddle start of DualSPHysics' "
+                             "12_FloatingWaves, whose piston is 1.8 m from the box as ours; both paddles start at "
+                             "t = 0 with the phase of eq. 23 and no ramp; checked by the front's arrival and by "
+                             "*_best_shift_s")
+    out["pitch_sign"] = "record roll (deg) = -theta (deg): DualSPHysics' angle about +y is clockwise in the x-z plane"
+    return out
+
+
+STUDY = Study("floating_box", "freely floating box in waves (paper 3.5, Figs. 20-23) vs Ren et al. (2015)", Params,
+              build, report, quick={"dx": 0.02, "t_end": 0.01}, prepare=prepare)

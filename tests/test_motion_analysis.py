@@ -1,0 +1,78 @@
+"""The floating box's and the submerged beam's analysis functions on synthetic records whose
+answers are known by construction: a shift, an rms, an amplitude, a drift, a front."""
+import math
+
+import numpy as np
+import pytest
+
+from studies.floating_box import Params, compare
+from studies.motion_analysis import (best_shift, drift_velocity, first_harmonic, front_arrival, oscillation,
+                                     rms_error, whole_periods)
+
+T = 1.2
+W = 2 * math.pi / T
+
+
+def test_best_shift_recovers_a_known_lag_and_ignores_an_offset():
+    t_sim = np.arange(0.0, 10.0, 0.01)
+    lag = 0.137
+    t_ref = np.arange(1.8, 8.9, 0.0667)
+    y_sim = 0.04 * np.sin(W * t_sim) + 0.01 * np.sin(2 * W * t_sim)
+    y_ref = 0.04 * np.sin(W * (t_ref - lag)) + 0.01 * np.sin(2 * W * (t_ref - lag)) + 0.1  # offset zero
+    assert best_shift(t_ref, y_ref, t_sim, y_sim, 0.6) == pytest.approx(lag, abs=2e-3)
+    assert rms_error(t_ref, y_ref - 0.1, t_sim, y_sim, lag) < 1e-4
+
+
+def test_rms_error_of_a_known_difference():
+    t = np.linspace(0.0, 12.0, 4001)
+    ref = np.sin(W * t)
+    sim = ref + 0.02 * np.cos(3 * W * t)  # rms 0.02 / sqrt(2) over whole periods
+    assert rms_error(t, ref, t, sim, 0.0, (0.0, 12.0)) == pytest.approx(0.02 / math.sqrt(2), rel=1e-3)
+    assert math.isnan(rms_error(t + 100.0, ref, t, sim))  # no overlap
+
+
+def test_amplitude_and_drift_of_a_drifting_oscillation():
+    t = np.arange(0.0, 9.0, 0.01)
+    y = -0.1 + 0.083 * t + 0.045 * np.cos(W * t + 0.3) + 0.007 * np.sin(2 * W * t)
+    window = whole_periods(1.8, 8.9, T)
+    assert window == pytest.approx((1.8, 1.8 + 5 * T))
+    assert drift_velocity(t, y, T, window) == pytest.approx(0.083, rel=1e-6)
+    assert first_harmonic(t, y, T, window) == pytest.approx(0.045, rel=1e-6)
+
+
+def test_front_arrival_interpolates_the_threshold():
+    t = np.linspace(0.0, 4.0, 401)
+    y = np.where(t > 1.5, (t - 1.5) * 0.01, 0.0)  # 1 mm reached at 1.6 s
+    assert front_arrival(t, y, 1e-3) == pytest.approx(1.6, abs=1e-9)
+    assert math.isnan(front_arrival(t, np.zeros_like(t), 1e-3))
+
+
+def test_oscillation_mean_amplitude_period():
+    t = np.arange(0.0, 20.0, 0.01)
+    p = 0.6 + 0.6 * np.sin(2 * math.pi * t / 1.3)
+    o = oscillation(t, p, 1.3, (3.0, 3.0 + 10 * 1.3))
+    assert o["mean"] == pytest.approx(0.6, abs=1e-3)
+    assert o["half_range"] == pytest.approx(0.6, abs=1e-3)
+    assert o["a1"] == pytest.approx(0.6, rel=1e-6)
+    assert o["period"] == pytest.approx(1.3, abs=1e-3)
+
+
+def test_compare_on_the_experiment_itself_and_on_it_delayed():
+    """Our motion equal to the record: zero errors, zero shift; the record delayed by 0.1 s:
+    the shift found is 0.1 s and the rms after it is ~0; drift and amplitudes agree."""
+    from studies.floating_box import read_experiment
+
+    p = Params(dx=0.02)
+    exp = read_experiment()
+    t = np.concatenate([np.arange(0.0, 1.8, 0.05), exp["time"]])  # the record's own samples
+    sim = {m: np.interp(t, exp["time"], exp[m]) for m in ("surge", "heave", "pitch")}
+    sim["time"] = t
+    out = compare(p, sim, exp)
+    for m in ("surge", "heave", "pitch"):
+        assert out[f"{m}_rms_err"] < 1e-12
+        assert abs(out[f"{m}_best_shift_s"]) < 2e-3
+    assert abs(out["heave_amplitude_err"]) < 1e-9 and abs(out["surge_drift_err"]) < 1e-9
+    late = dict(sim, time=t + 0.1)  # our motion 0.1 s late
+    out = compare(p, late, exp)
+    assert out["heave_best_shift_s"] == pytest.approx(-0.1, abs=5e-3)
+    assert out["heave_rms_err_best_shift"] < 0.1 * out["heave_rms_err"]
