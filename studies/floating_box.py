@@ -293,6 +293,14 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
         out |= {f"tank_{k}": v for k, v in tank.items() if not isinstance(v, (list, dict)) or k.endswith("_s")}
     except Exception as err:  # the tank's figures are a side show here
         out["tank_report_error"] = f"{type(err).__name__}: {err}"
+    x_in = p.gauge_positions[0]
+    phase = out.get(f"tank_phase1_err_stream_x{x_in:g}")
+    if phase is not None:
+        # y = A cos(w t + phi): a wave later by tau has phi lower by w tau
+        out[f"incident_delay_vs_stream_x{x_in:g}_s"] = -phase / (2 * math.pi / p.T)
+        out["incident_delay_note"] = (f"how much later than the stream function (same clock as our piston) our "
+                                      f"incident wave's first harmonic passes x = {x_in:g} m, before the box; it "
+                                      f"includes the wave the box reflects")
     out["time_alignment"] = ("no shift (time_shift = 0): the record's t = 0 is the paddle start of DualSPHysics' "
                              "12_FloatingWaves, whose piston is 1.8 m from the box as ours; both paddles start at "
                              "t = 0 with the phase of eq. 23 and no ramp; checked by the front's arrival and by "
