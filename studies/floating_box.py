@@ -183,7 +183,7 @@ def build(p: Params) -> Scene:
     coupling_options = ({"tol": p.coupling_tol, "max_iterations": p.coupling_max_iterations}
                         if p.coupling == "implicit" else {})
     return tank.scene("floating_box", p, participants={g: body}, probes=[GroupForce("box", g)],
-                      snapshot_times=p.snapshot_times + (p.snapshot_time,), coupling=p.coupling,
+                      snapshot_times=tuple(sorted(set(p.snapshot_times + (p.snapshot_time,)))), coupling=p.coupling,
                       coupling_options=coupling_options)
 
 
