@@ -48,13 +48,15 @@ from .tank import RHO_WATER
 from .wave_tank import FloatingBoxTankParams, TankSolid, build_tank
 
 REFERENCE = Path(__file__).parent / "reference_data" / "floating_box" / "ren2015_exp_motion.csv"
-REFERENCE_SOURCE = ("experiment, Ren et al. (2015), as shipped with DualSPHysics v5.2 case 12_FloatingWaves "
-                    "(EXP_FloatingWavesVal2_Ren_et_al_2005.ods)")
+REFERENCE_SOURCE = "experiment, Ren et al. (2015), from DualSPHysics v5.2 case 12_FloatingWaves"
 PITCH_SIGN = -1.0
 """The experiment's roll (deg) = PITCH_SIGN x our theta (deg).  DualSPHysics' 2D plane is x-z
 and its angle is about +y (right-handed: y = z x x points into the page when x points right
 and z up), i.e. positive clockwise as drawn; our theta is counter-clockwise (+x towards +z)."""
-FRONT_THRESHOLD = 1e-3  # m of heave: the wave front has reached the box
+FRONT_FRACTION = 0.2
+"""The wave front has reached the box when its heave first exceeds this fraction of the wave's
+amplitude H/2 (a smaller threshold picks up the box's settling at its SPH draft and the long,
+fast precursor an impulsive paddle start sends ahead: 1 cm of heave by 0.8 s at dx = 0.02)."""
 
 
 @dataclass
@@ -231,9 +233,10 @@ def compare(p: Params, sim: dict, exp: dict) -> dict:
         warnings.simplefilter("ignore", WaveTheoryWarning)
         cg = float(group_velocity(p.T, p.depth, p.g))
     front_x = p.box_x - 0.5 * p.box_length
-    out["front_arrival_heave_s"] = front_arrival(t, sim["heave"], FRONT_THRESHOLD)
+    threshold = FRONT_FRACTION * 0.5 * p.H
+    out["front_arrival_heave_s"] = front_arrival(t, sim["heave"], threshold)
     out["front_arrival_linear_s"] = p.ramp_periods * p.T + front_x / cg
-    out["front_arrival_note"] = (f"first {FRONT_THRESHOLD * 1e3:g} mm of heave against ramp + x / c_g to the box's "
+    out["front_arrival_note"] = (f"first {threshold * 1e3:g} mm of heave against ramp + x / c_g to the box's "
                                  f"weather face (x = {front_x:g} m, c_g = {cg:.3f} m/s); the record's first sample "
                                  f"({te[0]:.2f} s) already shows the motion at full amplitude")
     steady0 = max(float(te[0]), p.ramp_periods * p.T + p.box_x / cg + 2 * p.T)
