@@ -6,8 +6,8 @@ import json
 import sys
 from pathlib import Path
 
-FB = ("surge_rms_err", "heave_rms_err", "pitch_rms_err", "surge_rms_err_offset_removed", "heave_amplitude_err",
-      "pitch_amplitude_err", "surge_drift_velocity", "surge_drift_velocity_exp", "heave_best_shift_s",
+FB = ("surge_rms_err", "heave_rms_err", "pitch_rms_err", "surge_rms_err_offset_removed",
+      "pitch_rms_err_offset_removed", "heave_amplitude_err", "pitch_amplitude_err", "pitch_mean", "pitch_mean_exp", "surge_drift_velocity", "surge_drift_velocity_exp", "heave_best_shift_s",
       "pitch_best_shift_s", "heave_rms_err_best_shift", "front_arrival_heave_s", "front_arrival_linear_s")
 SUB = ("pstar_mean", "pstar_amplitude", "pstar_period", "pstar_mean_from3s", "pstar_amplitude_from3s",
        "pstar_period_from3s", "pstar_lee_mean", "pstar_lee_amplitude", "beam_fx_amplitude", "beam_fz_amplitude",

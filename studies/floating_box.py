@@ -224,10 +224,12 @@ def compare(p: Params, sim: dict, exp: dict) -> dict:
         a = np.interp(te[(te <= end)], t, sim[m])
         b = exp[m][te <= end]
         out[f"{m}_correlation"] = float(np.corrcoef(a, b)[0, 1]) if a.size > 2 else float("nan")
-    # the record's surge starts at -0.10 m: its zero may not be the box's rest place
-    diff = np.interp(te[te <= end], t, sim["surge"]) - exp["surge"][te <= end]
-    out["surge_mean_offset"] = float(diff.mean())
-    out["surge_rms_err_offset_removed"] = float(np.sqrt(np.mean((diff - diff.mean()) ** 2)))
+    # the record's surge starts at -0.10 m (its zero may not be the box's rest place) and its
+    # pitch swings about +5 deg: the rms without the mean difference separates the two
+    for m in ("surge", "heave", "pitch"):
+        diff = np.interp(te[te <= end], t, sim[m]) - exp[m][te <= end]
+        out[f"{m}_mean_offset"] = float(diff.mean())
+        out[f"{m}_rms_err_offset_removed"] = float(np.sqrt(np.mean((diff - diff.mean()) ** 2)))
     out["units"] = "surge and heave m, pitch deg, shifts s (t_exp = t_sim + shift)"
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", WaveTheoryWarning)
@@ -247,6 +249,9 @@ def compare(p: Params, sim: dict, exp: dict) -> dict:
             a_sim = trend_and_harmonics(t, sim[m], p.T, window)[2]
             a_exp = trend_and_harmonics(te, exp[m], p.T, window)[2]
             out[f"{m}_a1"], out[f"{m}_a1_exp"] = a_sim, a_exp
+            if m != "surge":
+                out[f"{m}_mean"] = trend_and_harmonics(t, sim[m], p.T, window)[0]
+                out[f"{m}_mean_exp"] = trend_and_harmonics(te, exp[m], p.T, window)[0]
             out[f"{m}_amplitude_err"] = a_sim / a_exp - 1.0
     else:
         out["amplitude_analysis"] = f"steady window {window} s shorter than two periods"
