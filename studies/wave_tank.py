@@ -59,7 +59,11 @@ class Params(Numerics):
     reflection; a line of gauges ``envelope_spacing`` apart along the flat bed (0: none)
     for the first harmonic's envelope, which splits the error into generation and decay.
     damping_start None: the paper's beach alone absorbs the waves; x (m): a damping zone
-    (FluidOptions.damping) from there to the beach's top, at up to ``damping_beta`` (1/s)."""
+    (FluidOptions.damping) from there to the beach's top, at up to ``damping_beta`` (1/s).
+    hold_piston: the piston stays at rest (a tank of still water, which must stay still).
+    The water fills whole lattice rows: its still level is `still_water_level`, d rounded to
+    a multiple of dx (0.28 m for d = 0.27 m at dx = 0.02 m), and the fluid starts hydrostatic
+    below that level, the lattice's top face."""
 
     dx: float = 0.01
     depth: float = 0.27
@@ -86,6 +90,7 @@ class Params(Numerics):
     snapshot_interval: float = 1.0
     snapshot_time: float = 16.0
     theory_order: int = 20
+    hold_piston: bool = False
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -138,6 +143,11 @@ class Params(Numerics):
 
     def piston(self) -> PistonMotion:
         return PistonMotion(self.depth, self.H, self.T, order=self.order, ramp_periods=self.ramp_periods, g=self.g)
+
+    @property
+    def still_water_level(self) -> float:
+        """The water lattice's top face (m): round(d / dx) rows of dx (as `lattice` fills them)."""
+        return int(round(self.depth / self.dx)) * self.dx
 
     @property
     def bed(self) -> np.ndarray:
@@ -225,10 +235,11 @@ def build_tank(p: Params, solids: tuple[TankSolid, ...] = (), gauge_skip: tuple[
     dx = p.dx
     bed = p.bed
     x_end = float(bed[-1, 0])
-    fp = water_above_bed(bed, 0.0, x_end, p.depth, dx)
+    level = p.still_water_level
+    fp = water_above_bed(bed, 0.0, x_end, level, dx)
     for solid in solids:
         fp = fp[~solid.covers(fp, 0.25 * dx)]
-    fluid = ParticleSet.build(fp, rho=hydrostatic_density(fp[:, 1], p.depth, eos, p.g), vol=dx * dx, kind=KIND_FLUID)
+    fluid = ParticleSet.build(fp, rho=hydrostatic_density(fp[:, 1], level, eos, p.g), vol=dx * dx, kind=KIND_FLUID)
     top = p.depth + p.freeboard
     walls = np.vstack([bed_walls(bed, dx, 3), lattice(x_end, -3 * dx, x_end + 3 * dx, top, dx)])
     pist = lattice(-3 * dx, 0.0, 0.0, top, dx)
@@ -250,7 +261,10 @@ def build_tank(p: Params, solids: tuple[TankSolid, ...] = (), gauge_skip: tuple[
     solid_set = ParticleSet.concat(sets)
     solver = FluidSolver(fluid, solid_set, opt, (-0.6, -4 * dx), (x_end + 4 * dx, top + 0.7),
                          group_centres=centres, group_angles={g: 0.0 for g in centres})
-    motion = PrescribedMotion((0.0, 0.0), lambda t: (piston.position(t), piston.velocity(t), piston.acceleration(t)))
+    if p.hold_piston:
+        motion = PrescribedMotion((0.0, 0.0), lambda t: (0.0, 0.0, 0.0))
+    else:
+        motion = PrescribedMotion((0.0, 0.0), lambda t: (piston.position(t), piston.velocity(t), piston.acceleration(t)))
     probes = [WaveGauge(f"eta_x{x:g}", x, 0.0, top, 0.25 * dx) for x in p.gauge_positions]
     probes += [WaveGauge(f"eta_r{n}", x, 0.0, top, 0.25 * dx)
                for n, x in enumerate(p.reflection_array(piston.wavelength), start=1)]
@@ -259,7 +273,8 @@ def build_tank(p: Params, solids: tuple[TankSolid, ...] = (), gauge_skip: tuple[
                if not skip[0] <= x <= skip[1]]
     probes += [VelocityGauge(f"vel_x{p.velocity_gauge_x:g}", p.velocity_gauge_x, p.velocity_gauge_z),
                GroupForce("piston", PISTON_GROUP), MaxSpeed()]
-    params = asdict(p) | {"c0": c0, "stroke_theory": piston.stroke, "wavelength_theory": piston.wavelength,
+    params = asdict(p) | {"c0": c0, "still_water_level": level, "stroke_theory": piston.stroke,
+                          "wavelength_theory": piston.wavelength,
                           "madsen_e2": piston.second_order_amplitude} | extra
     dt = p.time_step(PAPER_DT, PAPER_DX)
     params["dt_used"] = dt
