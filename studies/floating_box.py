@@ -204,6 +204,36 @@ def motions(p: Params, s: dict) -> dict[str, np.ndarray]:
             "pitch": PITCH_SIGN * np.degrees(s["box_theta"])}
 
 
+def body_series(folder: Path, s: dict, every: float = 0.01) -> dict[str, np.ndarray]:
+    """The box's ``time`` (s), ``box_x``, ``box_z`` (m), ``box_theta`` (rad): from the probe
+    series ``s``, or from coupling.csv (a row per step), read every ``every`` s, where that
+    reaches further: a run stopped from outside loses the probe rows it had not flushed yet
+    (every 256 rows, 2.56 s at the default 0.01 s), the exchange log only its last 256 steps."""
+    names = ("time", "box_x", "box_z", "box_theta")
+    path = Path(folder) / "coupling.csv"
+    if not path.is_file():
+        return {k: s[k] for k in names}
+    with open(path) as fh:
+        header = fh.readline().strip().split(",")
+        if not all(k in header for k in names):
+            return {k: s[k] for k in names}
+        cols = [header.index(k) for k in names]
+        rows, next_t = [], -np.inf
+        for line in fh:
+            parts = line.rstrip("\n").split(",")
+            if len(parts) != len(header):
+                continue  # a line cut short by a stop
+            t = float(parts[cols[0]])
+            if t >= next_t - 1e-9:
+                rows.append([float(parts[c]) for c in cols])
+                next_t = t + every
+    if not rows or rows[-1][0] <= float(s["time"][-1]) + every:
+        return {k: s[k] for k in names}
+    log = np.array(rows)
+    first = {k: s[k][:1] for k in names}  # the rest state at t = 0 (the log starts after the first step)
+    return {k: np.concatenate([first[k], log[:, i]]) for i, k in enumerate(names)}
+
+
 def compare(p: Params, sim: dict, exp: dict) -> dict:
     """Figures of our motion against the record (see the module's docstring): rms errors over
     the record, the best shifts, the heave (and pitch) first-harmonic amplitude error over the
@@ -267,9 +297,11 @@ def compare(p: Params, sim: dict, exp: dict) -> dict:
 
 def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
     s = read_series(folder)
-    sim = motions(p, s)
+    body = body_series(folder, s)
+    sim = motions(p, body)
     exp = read_experiment()
     out = compare(p, sim, exp)
+    out["motion_t_reached"] = float(body["time"][-1])
     label = f"SPH, dx = {p.dx} m, {p.body_solver} + {p.coupling}"
     shift_note = "" if p.time_shift == 0 else f", shifted by {p.time_shift:+.3f} s"
     for m, unit, fig in (("heave", "m", 21), ("surge", "m", 22), ("pitch", "deg", 23)):

@@ -76,3 +76,22 @@ def test_compare_on_the_experiment_itself_and_on_it_delayed():
     out = compare(p, late, exp)
     assert out["heave_best_shift_s"] == pytest.approx(-0.1, abs=5e-3)
     assert out["heave_rms_err_best_shift"] < 0.1 * out["heave_rms_err"]
+
+
+def test_body_series_takes_the_exchange_log_where_it_reaches_further(tmp_path):
+    """A run stopped from outside: its probe series ends at 0.5 s, coupling.csv at 1.0 s with
+    a last line cut short; the body's series comes from the log, every 0.01 s, without it."""
+    from studies.floating_box import body_series
+
+    header = "time,dt,iterations,box_x,box_z,box_theta"
+    t = np.arange(1, 1001) * 1e-3
+    lines = [header] + [f"{float(v)!r},0.001,1,{1.8 + v},{0.4 - v},{0.1 * v}" for v in t] + ["1.001,0.001,1,1.8"]
+    (tmp_path / "coupling.csv").write_text("\n".join(lines))
+    ts = np.arange(0.0, 0.51, 0.01)
+    s = {"time": ts, "box_x": 1.8 + ts, "box_z": 0.4 - ts, "box_theta": 0.1 * ts}
+    b = body_series(tmp_path, s)
+    assert b["time"][0] == 0.0 and b["time"][-1] == pytest.approx(1.0)
+    assert np.allclose(np.diff(b["time"][1:]), 0.01)
+    assert np.allclose(b["box_z"], 0.4 - b["time"]) and np.allclose(b["box_theta"], 0.1 * b["time"])
+    s_long = {k: np.concatenate([v, v[-1:] + 1.0]) for k, v in s.items()}  # the series reaches further
+    assert body_series(tmp_path, s_long)["time"][-1] == s_long["time"][-1]
