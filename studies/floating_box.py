@@ -218,15 +218,17 @@ def body_series(folder: Path, s: dict, every: float = 0.01) -> dict[str, np.ndar
         if not all(k in header for k in names):
             return {k: s[k] for k in names}
         cols = [header.index(k) for k in names]
-        rows, next_t = [], -np.inf
+        rows, next_t, last = [], -np.inf, None
         for line in fh:
             parts = line.rstrip("\n").split(",")
             if len(parts) != len(header):
                 continue  # a line cut short by a stop
-            t = float(parts[cols[0]])
-            if t >= next_t - 1e-9:
-                rows.append([float(parts[c]) for c in cols])
-                next_t = t + every
+            last = [float(parts[c]) for c in cols]
+            if last[0] >= next_t - 1e-9:
+                rows.append(last)
+                next_t = last[0] + every
+        if last is not None and rows and rows[-1] is not last:
+            rows.append(last)  # the last step the log holds
     if not rows or rows[-1][0] <= float(s["time"][-1]) + every:
         return {k: s[k] for k in names}
     log = np.array(rows)

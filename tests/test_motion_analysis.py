@@ -91,7 +91,7 @@ def test_body_series_takes_the_exchange_log_where_it_reaches_further(tmp_path):
     s = {"time": ts, "box_x": 1.8 + ts, "box_z": 0.4 - ts, "box_theta": 0.1 * ts}
     b = body_series(tmp_path, s)
     assert b["time"][0] == 0.0 and b["time"][-1] == pytest.approx(1.0)
-    assert np.allclose(np.diff(b["time"][1:]), 0.01)
+    assert np.allclose(np.diff(b["time"][1:-1]), 0.01)
     assert np.allclose(b["box_z"], 0.4 - b["time"]) and np.allclose(b["box_theta"], 0.1 * b["time"])
     s_long = {k: np.concatenate([v, v[-1:] + 1.0]) for k, v in s.items()}  # the series reaches further
     assert body_series(tmp_path, s_long)["time"][-1] == s_long["time"][-1]
