@@ -9,6 +9,8 @@ import numpy as np
 
 from wavemaker import harmonic_fit
 
+from .tank import moving_average
+
 
 def _clean(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
@@ -116,21 +118,29 @@ def front_arrival(t: np.ndarray, y: np.ndarray, threshold: float) -> float:
     return float(t[k - 1] + (threshold - d[k - 1]) / (d[k] - d[k - 1]) * (t[k] - t[k - 1]))
 
 
-def oscillation(t: np.ndarray, y: np.ndarray, period: float, window: tuple[float, float]) -> dict:
-    """Mean, first-harmonic amplitude, half the crest-to-trough range and the zero-crossing
-    period (s) of a periodic record over ``window`` (s): the figures the paper quotes for the
-    sensor pressure of Fig. 16."""
+def oscillation(t: np.ndarray, y: np.ndarray, period: float, window: tuple[float, float],
+                smoothing: float = 0.05) -> dict:
+    """Mean, first-harmonic amplitude ``a1``, half the crest-to-trough range and the period (s)
+    of a periodic record over ``window`` (s): the figures the paper quotes for the sensor
+    pressure of Fig. 16.  The range is that of the record smoothed by a centred running mean
+    over ``smoothing`` periods (SPH pressure carries acoustic noise; a running mean over w
+    scales a sinusoid of period T by sin(pi w/T) / (pi w/T), 0.996 at w = T/20).  The period
+    is the one in [T/2, 2T] whose harmonic fit has the largest first harmonic (a periodogram;
+    mean crossings of a noisy record count the noise)."""
     t, y = _clean(t, y)
     m = (t >= window[0]) & (t <= window[1])
     if m.sum() < 6:
         raise ValueError(f"window: {int(m.sum())} samples in {window} s, need at least 6")
     fit = harmonic_fit(t, y, period, n_harmonics=3, window=window)
-    yy, tt = y[m], t[m]
-    mean = float(yy.mean())
-    # up-crossings of the mean, interpolated; their spacing is the period
-    s = yy - mean
-    k = np.nonzero((s[:-1] < 0) & (s[1:] >= 0))[0]
-    ups = tt[k] - s[k] * (tt[k + 1] - tt[k]) / (s[k + 1] - s[k])
-    measured = float(np.mean(np.diff(ups))) if ups.size >= 2 else float("nan")
-    return {"mean": mean, "a1": float(fit.amplitudes[0]), "half_range": 0.5 * float(yy.max() - yy.min()),
-            "period": measured, "n_periods": int(max(ups.size - 1, 0))}
+    smooth = moving_average(t, y, smoothing * period)[m]
+    candidates = np.linspace(0.5 * period, 2.0 * period, 301)
+    power = [harmonic_fit(t, y, c, n_harmonics=1, window=window).amplitudes[0] for c in candidates]
+    k = int(np.argmax(power))
+    best = float(candidates[k])
+    if 0 < k < candidates.size - 1:  # parabola through the peak and its neighbours
+        p0, p1, p2 = power[k - 1:k + 2]
+        denom = p0 - 2 * p1 + p2
+        if denom < 0:
+            best += 0.5 * (candidates[1] - candidates[0]) * (p0 - p2) / denom
+    return {"mean": float(y[m].mean()), "a1": float(fit.amplitudes[0]),
+            "half_range": 0.5 * float(smooth.max() - smooth.min()), "period": best}

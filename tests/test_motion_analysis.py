@@ -50,11 +50,14 @@ def test_front_arrival_interpolates_the_threshold():
 def test_oscillation_mean_amplitude_period():
     t = np.arange(0.0, 20.0, 0.01)
     p = 0.6 + 0.6 * np.sin(2 * math.pi * t / 1.3)
-    o = oscillation(t, p, 1.3, (3.0, 3.0 + 10 * 1.3))
-    assert o["mean"] == pytest.approx(0.6, abs=1e-3)
-    assert o["half_range"] == pytest.approx(0.6, abs=1e-3)
-    assert o["a1"] == pytest.approx(0.6, rel=1e-6)
-    assert o["period"] == pytest.approx(1.3, abs=1e-3)
+    noisy = p + 0.3 * np.sin(2 * math.pi * t / 0.031)  # acoustic ringing, many mean crossings a period
+    for signal in (p, noisy):
+        o = oscillation(t, signal, 1.3, (3.0, 3.0 + 10 * 1.3))
+        x = math.pi * 0.05  # the running mean over T/20 scales the sinusoid by sin(x) / x
+        assert o["mean"] == pytest.approx(0.6, abs=1e-3)
+        assert o["a1"] == pytest.approx(0.6, rel=1e-2)
+        assert o["period"] == pytest.approx(1.3, abs=2e-3)
+    assert oscillation(t, p, 1.3, (3.0, 16.0))["half_range"] == pytest.approx(0.6 * math.sin(x) / x, rel=2e-3)
 
 
 def test_compare_on_the_experiment_itself_and_on_it_delayed():
