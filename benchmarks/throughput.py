@@ -42,7 +42,7 @@ import json, resource, sys, time
 sys.path.insert(0, {root!r})
 from studies.dam_break import Params, build
 kw = json.loads({kw!r})
-p = Params(dx={dx}, **kw)
+p = Params(dx={dx}, **({{"tank_length": 1.6, "tank_height": 0.6}} | kw))  # the peer's tank: the paper's, lidded
 scene = build(p)
 solver = scene.solver
 dt = scene.dt
