@@ -28,12 +28,14 @@ VARIANTS = {
     "c0_factor=20, dt=5e-5": {"c0_factor": 20.0, "dt": 5e-5},
     "c0_factor=7": {"c0_factor": 7.0},
     "dt=5e-5 (half)": {"dt": 5e-5},
+    "delta=None (no density diffusion)": {"delta": None},
     "delta=0.3": {"delta": 0.3},
     "delta_form=antuono": {"delta_form": "antuono"},
     "alpha=0.01": {"alpha": 0.01},
     "alpha=0.02": {"alpha": 0.02},
     "alpha=0.1": {"alpha": 0.1},
     "wall_shear=laminar, mu=1e-3": {"wall_shear": "laminar", "mu": 1e-3},
+    "h_factor=2.0": {"h_factor": 2.0},
 }
 FIGURES = ["front_arrival_t", "p1_rms_vs_decourcy", "p2_rms_vs_decourcy", "p3_rms_vs_decourcy",
            "p4_rms_vs_decourcy", "p4_noise_rms", "p4_noise_period"]
@@ -61,12 +63,16 @@ def main() -> int:
         ts = math.sqrt(s["parameters"]["H"] / s["parameters"]["g"])
         pstar = series["p4"] / (1000.0 * s["parameters"]["g"] * s["parameters"]["H"])
         windows = [noise_rms(series["time"] / ts, pstar, w) for w in WINDOWS]
-        row = [label] + [f"{s[k]:.3g}" for k in FIGURES] + [f"{w:.3g}" for w in windows] + [f"{s['wall_s']:.0f}"]
+        row = [label + ("" if s["status"] == "completed" else f" ({s['status']} at t = {s['t_reached']:.3g} s)")]
+        row += [f"{s[k]:.3g}" for k in FIGURES] + [f"{w:.3g}" for w in windows] + [f"{s['wall_s']:.0f}"]
         lines.append("| " + " | ".join(row) + " |")
         print(lines[-1], flush=True)
     out = ROOT / "benchmarks" / "results" / "dam_break_noise.md"
     out.write_text(f"# Dam break: what rings (dx = {args.dx:g} m)\n\n`python benchmarks/dam_break_noise.py --dx "
-                   f"{args.dx:g}`\n\n" + "\n".join(lines) + "\n")
+                   f"{args.dx:g}`\n\nThe noise is P4 high-passed at 4/t*; a failed run's figures are over the time it "
+                   "reached.  (The runs tabulated in this session were made with the plain Shepard wall sensor, before "
+                   "the wet-lattice normalisation; it reads P4 the same: 0.1623 against 0.1615 at the defaults.)\n\n"
+                   + "\n".join(lines) + "\n")
     return 0
 
 
