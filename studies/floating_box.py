@@ -35,14 +35,14 @@ import numpy as np
 from bodies import SOLVERS, BodySpec
 from bodies.factory import resolve_solver_class
 from coupling import BodyParticipant, RunResult, Scene
-from coupling.output import read_series, read_snapshot
+from coupling.output import read_series
 from fluid.probes import GroupForce
 from wavemaker import WaveTheoryWarning, group_velocity
 
 from . import wave_tank
 from .motion_analysis import best_shift, drift_velocity, front_arrival, rms_error, trend_and_harmonics, whole_periods
-from .params import ParameterError, require
-from .plots import curves, particles
+from .params import ParameterError, parse_floats, require
+from .plots import curves, pressure_snapshots
 from .registry import Study
 from .tank import RHO_WATER
 from .wave_tank import FloatingBoxTankParams, TankSolid, build_tank
@@ -136,11 +136,7 @@ class Params(FloatingBoxTankParams):
 
     @property
     def snapshot_times(self) -> tuple[float, ...]:
-        try:
-            return tuple(float(v) for v in self.pressure_snapshots.split(",") if v.strip())
-        except ValueError:
-            raise ParameterError(f"pressure_snapshots: expected comma-separated times (s), "
-                                 f"got {self.pressure_snapshots!r}") from None
+        return parse_floats("pressure_snapshots", self.pressure_snapshots, "s")
 
     def spec(self) -> BodySpec:
         """The box's BodySpec: mass and inertia per metre of span, free in surge, heave, pitch."""
@@ -316,20 +312,10 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
             {"x": s["time"], "y": s["box_fz"], "label": "Fz (N/m)"},
             {"x": s["time"], "y": s["box_my"], "label": "My about the centre of mass (N m/m)"}])
     scale = RHO_WATER * p.g * p.depth
-    made = []
-    for t_snap in p.snapshot_times:
-        try:
-            snap = read_snapshot(folder, t_snap)
-        except ValueError:
-            break
-        if abs(snap["time"] - t_snap) > 0.05:
-            continue
-        name = f"pressure_t{t_snap:g}.png"
-        particles(folder / name, snap, "p", "Floating box: P* = P / (rho g d) (paper Fig. 24)", "P*", p.dx,
-                  scale=scale, xlim=(p.box_x - 1.0, p.box_x + 1.0), ylim=(-0.05, p.depth + 0.3), vmin=-0.1,
-                  vmax=1.2)
-        made.append(name)
-    out["pressure_snapshots"] = made
+    out["pressure_snapshots"] = pressure_snapshots(
+        folder, p.snapshot_times, "Floating box: P* = P / (rho g d) (paper Fig. 24)", p.dx, scale,
+        (p.box_x - 1.0, p.box_x + 1.0), (-0.05, p.depth + 0.3),
+        vmin=-0.1, vmax=1.2)
     try:
         tank = wave_tank.report(p, scene, result, folder)
         out |= {f"tank_{k}": v for k, v in tank.items() if not isinstance(v, (list, dict)) or k.endswith("_s")}

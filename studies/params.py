@@ -91,6 +91,14 @@ def read_toml(path: Path) -> tuple[str, dict[str, Any]]:
     return study, data
 
 
+def parse_floats(field: str, text: str, unit: str) -> tuple[float, ...]:
+    """Comma-separated numbers of a string parameter (e.g. gauge positions in m, times in s)."""
+    try:
+        return tuple(float(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise ParameterError(f"{field}: expected comma-separated values in {unit}, got {text!r}") from None
+
+
 def require(condition: bool, field: str, reason: str) -> None:
     """Raise ParameterError naming ``field`` unless ``condition``."""
     if not condition:

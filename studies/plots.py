@@ -9,6 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from coupling.output import read_snapshot  # noqa: E402
 from fluid import KIND_FLUID  # noqa: E402
 
 
@@ -71,3 +72,22 @@ def particles(path: Path, snap: dict, field: str, title: str, label: str, dx: fl
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def pressure_snapshots(folder: Path, times: tuple[float, ...], title: str, dx: float, scale: float, xlim, ylim,
+                       vmin: float, vmax: float) -> list[str]:
+    """pressure_t{t}.png of the run's snapshot at each time (s) that one was written within
+    0.05 s of, P / scale (Pa); returns the file names made (stops at the first time past the run)."""
+    made = []
+    for t in times:
+        try:
+            snap = read_snapshot(folder, t)
+        except ValueError:
+            break
+        if abs(snap["time"] - t) > 0.05:
+            continue
+        name = f"pressure_t{t:g}.png"
+        particles(Path(folder) / name, snap, "p", title, "P*", dx, scale=scale, xlim=xlim, ylim=ylim, vmin=vmin,
+                  vmax=vmax)
+        made.append(name)
+    return made

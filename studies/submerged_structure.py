@@ -22,7 +22,6 @@ are kept.
 """
 from __future__ import annotations
 
-import math
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,13 +29,13 @@ from pathlib import Path
 import numpy as np
 
 from coupling import FixedStructure, RunResult, Scene
-from coupling.output import read_series, read_snapshot
+from coupling.output import read_series
 from fluid.probes import GroupForce, PressureProbe, WaveGauge
 from wavemaker import WaveTheoryWarning, arrival_time, wave_for_piston, zero_upcrossing
 
 from .motion_analysis import oscillation, trend_and_harmonics, whole_periods
-from .params import ParameterError, require
-from .plots import curves, particles
+from .params import parse_floats, require
+from .plots import curves, pressure_snapshots
 from .registry import Study
 from .tank import RHO_WATER
 from .wave_tank import Params as TankParams
@@ -84,11 +83,7 @@ class Params(TankParams):
 
     @property
     def snapshot_times(self) -> tuple[float, ...]:
-        try:
-            return tuple(float(v) for v in self.pressure_snapshots.split(",") if v.strip())
-        except ValueError:
-            raise ParameterError(f"pressure_snapshots: expected comma-separated times (s), "
-                                 f"got {self.pressure_snapshots!r}") from None
+        return parse_floats("pressure_snapshots", self.pressure_snapshots, "s")
 
     @property
     def faces(self) -> dict[str, float]:
@@ -170,20 +165,10 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
             out[f"wave_height_{key}"] = waves.mean_height
             out[f"wave_period_{key}"] = waves.mean_period
             out[f"wave_height_{key}_over_H"] = waves.mean_height / p.H
-    made = []
-    for t_snap in p.snapshot_times:
-        try:
-            snap = read_snapshot(folder, t_snap)
-        except ValueError:
-            break
-        if abs(snap["time"] - t_snap) > 0.05:
-            continue
-        name = f"pressure_t{t_snap:g}.png"
-        particles(folder / name, snap, "p", "Submerged beam: P* = P / (rho g d) (paper Fig. 17)", "P*", p.dx,
-                  scale=scale, xlim=(p.beam_x - 0.6, p.beam_x + 0.6), ylim=(-0.03, p.depth + 0.12), vmin=0.0,
-                  vmax=1.2)
-        made.append(name)
-    out["pressure_snapshots"] = made
+    out["pressure_snapshots"] = pressure_snapshots(
+        folder, p.snapshot_times, "Submerged beam: P* = P / (rho g d) (paper Fig. 17)", p.dx, scale,
+        (p.beam_x - 0.6, p.beam_x + 0.6), (-0.03, p.depth + 0.12),
+        vmin=0.0, vmax=1.2)
     return out
 
 

@@ -29,7 +29,7 @@ from wavemaker import (
     zero_upcrossing,
 )
 
-from .params import require
+from .params import parse_floats, require
 from .plots import curves, particles
 from .numerics import Numerics
 from .registry import Study
@@ -154,10 +154,7 @@ class Params(Numerics):
 
     @property
     def gauge_positions(self) -> list[float]:
-        try:
-            return [float(v) for v in self.gauges.split(",") if v.strip()]
-        except ValueError:
-            raise ValueError(f"gauges: expected comma-separated positions in m, got {self.gauges!r}") from None
+        return list(parse_floats("gauges", self.gauges, "m"))
 
     def piston(self) -> PistonMotion:
         return PistonMotion(self.depth, self.H, self.T, order=self.order, ramp_periods=self.ramp_periods, g=self.g)
@@ -332,7 +329,7 @@ def velocity_array_errors(p: Params, wave, s: dict, window, tt: np.ndarray) -> d
     """Mean and [min, max] over the velocity array of each gauge's first-harmonic error of u and
     w against ``wave`` at its own x (``{u,w}1_err_stream_array``, ``..._array_range``)."""
     xs = p.velocity_array
-    if not xs or f"vel_a0_u" not in s:
+    if not xs or "vel_a0_u" not in s:
         return {}
     out: dict = {}
     for comp, idx in (("u", 0), ("w", 1)):
