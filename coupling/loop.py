@@ -4,15 +4,17 @@ run folder (run.h5, run.xdmf, probes.csv, and coupling.csv, the exchange log).""
 from __future__ import annotations
 
 import json
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping
+from typing import Callable, Mapping
 
 import numpy as np
 
 from fluid import FluidSolver, SimulationError
 
+from .checkpoint import Checkpoint, CheckpointError, check_picklable, write_checkpoint
 from .output import CouplingLog, RunWriter
 from .participants import BodyParticipant, FluidParticipant, StructureParticipant
 from .progress import Progress
@@ -83,6 +85,7 @@ class RunResult:
     error: str | None
     t: float
     coupling: dict = field(default_factory=dict)
+    interrupted: str | None = None
 
 
 @dataclass
@@ -109,10 +112,15 @@ def participant_labels(participants: Mapping[int, StructureParticipant]) -> dict
     return {g: (p.name if names.count(p.name) == 1 else f"{p.name}{g}") for g, p in participants.items()}
 
 
-def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
+def run_scene(scene: Scene, folder: Path, progress: bool = True, stop: Callable[[], str | None] | None = None,
+              checkpoint_every: float | None = None, resume: Checkpoint | None = None) -> RunResult:
     """Run ``scene`` to its t_end, writing run.h5, run.xdmf, probes.csv and coupling.csv
     into ``folder``.  A guard failure stops the run; what was written stays readable and
-    the error is returned."""
+    the error is returned.  ``stop``: asked after every step; a reason it returns (e.g.
+    "SIGINT") ends the run there, as ``RunResult.interrupted``.  ``checkpoint_every`` (s of
+    simulated time): write folder/checkpoint.pkl on that schedule (and when stopped);
+    ``resume``: a checkpoint of this scene's run in ``folder`` to go on from (its files are
+    cut back to the checkpoint and appended to)."""
     solver = scene.solver
     fluid = FluidParticipant(solver)
     scheme = scene.scheme
@@ -124,38 +132,48 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
     doubled = sorted({n for n in names if names.count(n) > 1})
     if doubled:
         raise ValueError(f"probes: columns {doubled} appear twice (a body's series is named after its participant)")
-    bar = Progress(scene.t_end, solver.n_particles, enabled=progress)
+    checkpoints = Schedule(interval=checkpoint_every) if checkpoint_every is not None else None
+    if checkpoints is not None:
+        check_picklable({g: p.save_state() for g, p in scene.participants.items()})
+    stats = {"iterations_sum": 0, "iterations_max": 0, "steps_not_converged": 0, "coupling_wall_s": 0.0,
+             "log_wall_s": 0.0, "fluid_wall_s": 0.0, "wall_s": 0.0, "checkpoint_every": checkpoint_every}
+    if resume is not None:
+        _restore(resume, scene, fluid, scheme, checkpoints)
+        stats |= {k: v for k, v in resume.stats.items() if k != "checkpoint_every"}
+    bar = Progress(scene.t_end, solver.n_particles, enabled=progress, t_start=solver.t,
+                   step_start=solver.n_steps)
     error = None
-    iterations: list[int] = []
-    not_converged = 0
-    coupling_wall = 0.0
-    log_wall = 0.0
-    t0 = time.perf_counter()
+    interrupted = None
+    t0 = time.perf_counter() - stats["wall_s"]
+    fluid.wall_s = stats["fluid_wall_s"]
     log = None
+    extra = sorted(t for t in scene.snapshot_times if t > solver.t + 1e-12)
     try:
         with RunWriter(folder, scene.params | {"coupling": getattr(scheme, "name", str(scene.coupling))},
-                       names) as out:
+                       names, resume=None if resume is None else resume.output) as out:
             if scene.coupling_schedule is not None and scene.participants:
-                log = CouplingLog(folder, labels, {g: p.takes_loads for g, p in scene.participants.items()})
-            _sample(probes, solver, out)
-            if scene.snapshot_schedule is not None and scene.snapshot_schedule.due(0, 0.0):
-                out.snapshot(0.0, [solver.fluid, solver.solid])
+                log = CouplingLog(folder, labels, {g: p.takes_loads for g, p in scene.participants.items()},
+                                  resume_rows=None if resume is None else resume.output["coupling_rows"])
+            if resume is None:
+                _sample(probes, solver, out)
+                if scene.snapshot_schedule is not None and scene.snapshot_schedule.due(0, 0.0):
+                    out.snapshot(0.0, [solver.fluid, solver.solid])
             dt = scene.dt
-            extra = sorted(scene.snapshot_times)
             try:
                 while solver.t < scene.t_end - 1e-12:
                     step_dt = dt if dt is not None else solver.opt.max_stable_dt(solver.u_max, scene.cfl)
                     step_dt = min(step_dt, scene.t_end - solver.t)
                     w0 = time.perf_counter()
                     report = scheme.advance(step_dt)
-                    coupling_wall += time.perf_counter() - w0
-                    iterations.append(report.iterations)
-                    not_converged += not report.converged
+                    stats["coupling_wall_s"] += time.perf_counter() - w0
+                    stats["iterations_sum"] += report.iterations
+                    stats["iterations_max"] = max(stats["iterations_max"], report.iterations)
+                    stats["steps_not_converged"] += not report.converged
                     if log is not None and scene.coupling_schedule.due(solver.n_steps, solver.t):
                         w0 = time.perf_counter()
                         log.row(solver.t, step_dt, report, fluid.loads(),
                                 {g: p.kinematics(solver.t) for g, p in scene.participants.items()})
-                        log_wall += time.perf_counter() - w0
+                        stats["log_wall_s"] += time.perf_counter() - w0
                     if scene.probe_schedule.due(solver.n_steps, solver.t):
                         _sample(probes, solver, out)
                     if scene.snapshot_schedule is not None and scene.snapshot_schedule.due(solver.n_steps, solver.t):
@@ -164,6 +182,13 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
                         extra.pop(0)
                         out.snapshot(solver.t, [solver.fluid, solver.solid])
                     bar.update(solver.n_steps, solver.t, step_dt, solver.u_max)
+                    interrupted = stop() if stop is not None else None
+                    if checkpoints is not None and (interrupted or checkpoints.due(solver.n_steps, solver.t)):
+                        stats["wall_s"] = time.perf_counter() - t0
+                        stats["fluid_wall_s"] = fluid.wall_s
+                        _checkpoint(folder, scene, fluid, scheme, out, log, checkpoints, stats)
+                    if interrupted:
+                        break
             except SimulationError as err:
                 error = str(err)
                 out.snapshot(solver.t, [solver.fluid, solver.solid])
@@ -174,12 +199,50 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
         scheme.finalize()
     wall = time.perf_counter() - t0
     rate = solver.n_particles * solver.n_steps / wall if wall > 0 else 0.0
-    its = np.array(iterations) if iterations else np.zeros(1)
+    steps = max(solver.n_steps, 1)
     summary = {"scheme": getattr(scheme, "name", type(scheme).__name__),
-               "iterations_mean": float(its.mean()), "iterations_max": int(its.max()),
-               "steps_not_converged": int(not_converged), "fluid_wall_s": fluid.wall_s,
-               "coupling_wall_s": coupling_wall, "log_wall_s": log_wall}
-    return RunResult(Path(folder), solver.n_steps, wall, rate, error, solver.t, summary)
+               "iterations_mean": stats["iterations_sum"] / steps if solver.n_steps else 0.0,
+               "iterations_max": int(stats["iterations_max"]),
+               "steps_not_converged": int(stats["steps_not_converged"]), "fluid_wall_s": fluid.wall_s,
+               "coupling_wall_s": stats["coupling_wall_s"], "log_wall_s": stats["log_wall_s"]}
+    return RunResult(Path(folder), solver.n_steps, wall, rate, error, solver.t, summary, interrupted)
+
+
+def _schedules(scene: Scene, checkpoints: Schedule | None) -> dict[str, Schedule | None]:
+    return {"probe": scene.probe_schedule, "snapshot": scene.snapshot_schedule, "coupling": scene.coupling_schedule,
+            "checkpoint": checkpoints}
+
+
+def _checkpoint(folder: Path, scene: Scene, fluid: FluidParticipant, scheme: CouplingScheme, out: RunWriter,
+                log: "CouplingLog | None", checkpoints: Schedule | None, stats: dict) -> None:
+    """Flush every output and write the run's checkpoint (coupling.checkpoint)."""
+    out.flush()
+    if log is not None:
+        log.flush()
+    solver = scene.solver
+    write_checkpoint(folder, Checkpoint(
+        t=solver.t, n_steps=solver.n_steps, fluid=fluid.save_state(),
+        participants={g: p.save_state() for g, p in scene.participants.items()},
+        scheme=scheme.history(),  # type: ignore[attr-defined]
+        schedules={k: s.next_time for k, s in _schedules(scene, checkpoints).items() if s is not None},
+        output=out.position() | {"coupling_rows": log.rows if log is not None else 0},
+        stats=dict(stats)))
+
+
+def _restore(cp: Checkpoint, scene: Scene, fluid: FluidParticipant, scheme: CouplingScheme,
+             checkpoints: Schedule | None) -> None:
+    """Put a freshly built and initialized scene in the checkpoint's state."""
+    solver = scene.solver
+    if set(cp.participants) != set(scene.participants):
+        raise CheckpointError(f"checkpoint: groups {sorted(cp.participants)}, the scene's {sorted(scene.participants)}")
+    solver.nbh.generation = -1  # a fresh build: restore the neighbour lists too
+    fluid.restore_state(cp.fluid)
+    for g, p in scene.participants.items():
+        p.restore_state(cp.participants[g])
+    scheme.restore_history(cp.scheme)  # type: ignore[attr-defined]
+    for k, s in _schedules(scene, checkpoints).items():
+        if s is not None and k in cp.schedules:
+            s.next_time = cp.schedules[k]
 
 
 def _sample(probes: list, solver: FluidSolver, out: RunWriter) -> None:
@@ -190,7 +253,7 @@ def _sample(probes: list, solver: FluidSolver, out: RunWriter) -> None:
 
 
 def write_summary(folder: Path, summary: dict) -> None:
-    """summary.json, with numpy scalars turned into plain numbers."""
+    """summary.json (written to a temporary file and renamed), with numpy scalars turned into plain numbers."""
     def plain(v):
         if isinstance(v, (np.floating, np.integer)):
             return v.item()
@@ -198,4 +261,7 @@ def write_summary(folder: Path, summary: dict) -> None:
             return None
         return v
 
-    (Path(folder) / "summary.json").write_text(json.dumps({k: plain(v) for k, v in summary.items()}, indent=2) + "\n")
+    path = Path(folder) / "summary.json"
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps({k: plain(v) for k, v in summary.items()}, indent=2) + "\n")
+    os.replace(tmp, path)  # atomic: a reader never sees half a summary

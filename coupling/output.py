@@ -21,25 +21,64 @@ SNAPSHOT_FIELDS = ("rho", "p", "kind", "phase", "ident")
 class RunWriter:
     """Writes one run folder.  Use as a context manager; ``close`` is safe to call twice."""
 
-    def __init__(self, folder: Path, params: dict, series_names: tuple[str, ...]) -> None:
+    def __init__(self, folder: Path, params: dict, series_names: tuple[str, ...],
+                 resume: dict[str, int] | None = None) -> None:
+        """``resume``: a ``position()`` of an earlier writer of this run: the files are cut back
+        to it (series rows, snapshots, probes.csv lines) and appended to."""
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
+        self.names = ("time",) + tuple(series_names)
+        self._rows: list[tuple[float, ...]] = []
+        self._snap_times: list[float] = []
+        self._snap_sizes: list[int] = []
+        self._closed = False
+        if resume is not None:
+            self._reopen(resume)
+            return
         self.h5 = h5py.File(self.folder / "run.h5", "w")
         self.h5.attrs["parameters"] = json.dumps(params, sort_keys=True)
         for k, v in params.items():
             if isinstance(v, (int, float, str, bool)):
                 self.h5.attrs[k] = v
-        self.names = ("time",) + tuple(series_names)
         grp = self.h5.create_group("series")
         self._series = {n: grp.create_dataset(n, shape=(0,), maxshape=(None,), dtype="f8", chunks=(1024,)) for n in self.names}
         self.h5.create_group("snapshots")
         self._csv_file = open(self.folder / "probes.csv", "w", newline="")
         self._csv = csv.writer(self._csv_file)
         self._csv.writerow(self.names)
-        self._rows: list[tuple[float, ...]] = []
-        self._snap_times: list[float] = []
-        self._snap_sizes: list[int] = []
-        self._closed = False
+
+    def _reopen(self, at: dict[str, int]) -> None:
+        self.h5 = h5py.File(self.folder / "run.h5", "a")
+        grp = self.h5["series"]
+        if tuple(grp) and set(grp) != set(self.names):
+            raise ValueError(f"resume: run.h5's series {sorted(grp)} are not this scene's {sorted(self.names)}")
+        self._series = {n: grp[n] for n in self.names}
+        rows = int(at["series_rows"])
+        for ds in self._series.values():
+            if ds.shape[0] < rows:
+                raise ValueError(f"resume: run.h5 holds {ds.shape[0]} rows of {ds.name}, the checkpoint {rows}")
+            ds.resize((rows,))
+        snaps = self.h5["snapshots"]
+        for key in sorted(snaps):
+            if int(key) >= at["snapshots"]:
+                del snaps[key]
+            else:
+                self._snap_times.append(float(snaps[key].attrs["time"]))
+                self._snap_sizes.append(int(snaps[key]["pos"].shape[0]))
+        _truncate_lines(self.folder / "probes.csv", rows + 1)
+        self._csv_file = open(self.folder / "probes.csv", "a", newline="")
+        self._csv = csv.writer(self._csv_file)
+        self.h5.flush()
+        self._write_xdmf()
+
+    def flush(self) -> None:
+        """Write the buffered rows to run.h5 and probes.csv."""
+        self._flush_rows()
+
+    def position(self) -> dict[str, int]:
+        """How far the files have got (after ``flush``): series rows and snapshots."""
+        return {"series_rows": int(self._series["time"].shape[0]) + len(self._rows),
+                "snapshots": len(self._snap_times)}
 
     def __enter__(self) -> "RunWriter":
         return self
@@ -125,6 +164,17 @@ def _xdmf_prec(name: str) -> str:
     return {"kind": "1", "phase": "1", "ident": "8"}.get(name, "8")
 
 
+def _truncate_lines(path: Path, keep: int) -> None:
+    """Cut a text file back to its first ``keep`` lines (a resumed run appends from there)."""
+    with open(path, "rb+") as f:
+        n = 0
+        while n < keep:
+            if not f.readline():
+                raise ValueError(f"resume: {path.name} holds fewer than {keep} lines")
+            n += 1
+        f.truncate()
+
+
 def read_series(folder: Path) -> dict[str, np.ndarray]:
     """The time series of a run folder as arrays, by column name.  From run.h5, opened without
     HDF5's file lock so that a run still writing it can be read; where that read fails (caught
@@ -171,7 +221,8 @@ class CouplingLog:
     _omega, _ax, _az, _alpha``: its kinematics at the step's end (m, rad, s).
     Rows are buffered and written every 256 rows and at close."""
 
-    def __init__(self, folder: Path, names: dict[int, str], takes_loads: dict[int, bool]) -> None:
+    def __init__(self, folder: Path, names: dict[int, str], takes_loads: dict[int, bool],
+                 resume_rows: int | None = None) -> None:
         self.groups = sorted(names)
         self.takes = takes_loads
         header = ["time", "dt", "iterations", "residual", "converged"]
@@ -180,10 +231,17 @@ class CouplingLog:
             header += [f"{n}_{f}" for f in LOAD_FIELDS] + [f"{n}_load_{f}" for f in LOAD_FIELDS]
             header += [f"{n}_{f}" for f in KINEMATICS_FIELDS]
         self.header = tuple(header)
-        self._file = open(Path(folder) / "coupling.csv", "w", newline="")
-        self._file.write(",".join(header) + "\n")
         self._rows: list[str] = []
         self._closed = False
+        path = Path(folder) / "coupling.csv"
+        if resume_rows is not None:
+            _truncate_lines(path, resume_rows + 1)
+            self._file = open(path, "a", newline="")
+            self.rows = int(resume_rows)
+            return
+        self._file = open(path, "w", newline="")
+        self._file.write(",".join(header) + "\n")
+        self.rows = 0  # rows written or buffered
 
     def row(self, t: float, dt: float, report: "StepReport", loads: dict, kinematics: dict) -> None:
         """One step: ``report`` a schemes.StepReport, ``loads`` {g: (Fx, Fz, My)},
@@ -198,6 +256,7 @@ class CouplingLog:
             parts += [f"{v:.12g}" for v in (k.centre[0], k.centre[1], k.theta, k.velocity[0], k.velocity[1],
                                              k.omega, k.acceleration[0], k.acceleration[1], k.alpha)]
         self._rows.append(",".join(parts))
+        self.rows += 1
         if len(self._rows) >= 256:
             self.flush()
 

@@ -8,8 +8,11 @@ import time
 class Progress:
     """Prints at most every ``every_s`` wall seconds to ``stream``."""
 
-    def __init__(self, t_end: float, n_particles: int, every_s: float = 2.0, stream=None, enabled: bool = True) -> None:
+    def __init__(self, t_end: float, n_particles: int, every_s: float = 2.0, stream=None, enabled: bool = True,
+                 t_start: float = 0.0, step_start: int = 0) -> None:
         self.t_end = t_end
+        self.t_start = t_start  # a resumed run's rate and time left are from its pace since it resumed
+        self.step_start = step_start
         self.n = n_particles
         self.every = every_s
         self.stream = stream or sys.stderr
@@ -25,8 +28,9 @@ class Progress:
             return
         self._last = now
         wall = now - self._t0
-        rate = self.n * step / wall if wall > 0 else 0.0
-        left = wall * (self.t_end - t) / t if t > 0 else float("nan")
+        rate = self.n * (step - self.step_start) / wall if wall > 0 else 0.0
+        done = t - self.t_start
+        left = wall * (self.t_end - t) / done if done > 0 else float("nan")
         self.stream.write(
             f"step {step:8d}  t {t:8.4f}/{self.t_end:.4g} s  dt {dt:.3e}  max|u| {u_max:7.3f} m/s  "
             f"{rate / 1e6:6.2f} M particle-steps/s  left {_fmt(left)}\n"

@@ -20,6 +20,16 @@ class Schedule:
             raise ValueError(f"schedule steps: must be >= 1, got {self.steps}")
         self._next = 0.0
 
+    @property
+    def next_time(self) -> float | None:
+        """The next output time (s) of a time schedule (None for a step schedule): a checkpoint keeps it."""
+        return self._next if self.interval is not None else None
+
+    @next_time.setter
+    def next_time(self, value: float | None) -> None:
+        if value is not None:
+            self._next = float(value)
+
     def due(self, step: int, t: float) -> bool:
         """True when the writer should act at (step, t); advances the next time."""
         if self.steps is not None:

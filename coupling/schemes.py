@@ -135,6 +135,15 @@ class _Staggered:
         """The fluid's loads after the last step."""
         return dict(self._loads)
 
+    def history(self) -> dict:
+        """What the scheme carries from one step to the next (the load history), for a checkpoint."""
+        return {"loads": dict(self._loads), "previous": None if self._previous is None else dict(self._previous),
+                "dt_previous": self._dt_previous}
+
+    def restore_history(self, history: dict) -> None:
+        """Return to a ``history()`` (after ``initialize``)."""
+        self._loads, self._previous, self._dt_previous = history["loads"], history["previous"], history["dt_previous"]
+
     def finalize(self) -> None:
         for p in self.structures.values():
             p.finalize()
@@ -194,6 +203,13 @@ class ImplicitScheme(_Staggered):
             if p.takes_loads and not isinstance(p, BodyParticipant):
                 raise ValueError(f"participants[{g}] ({p.name}): the implicit scheme relaxes a body's interface "
                                  f"state and needs a BodyParticipant")
+
+    def history(self) -> dict:
+        return super().history() | {"omega": self._omega}
+
+    def restore_history(self, history: dict) -> None:
+        super().restore_history(history)
+        self._omega = history["omega"]
 
     def _scale(self, dt: float) -> np.ndarray:
         """Per component of the interface vectors: to velocity units (see the module)."""

@@ -6,6 +6,7 @@ import json
 import sys
 from pathlib import Path
 
+from .cost import MAX_PARTICLES, MAX_WALL_HOURS
 from .params import ParameterError, parse_overrides, read_toml
 
 
@@ -24,6 +25,25 @@ def _parser() -> argparse.ArgumentParser:
                      help="set any study parameter (repeatable); `oceansph list --params` shows them")
     run.add_argument("--quick", action="store_true", help="the study's quick settings (coarse, short)")
     run.add_argument("--quiet", action="store_true", help="no progress line")
+    run.add_argument("--overwrite", action="store_true",
+                     help="clear the run folder first when it holds an earlier run (without it such a folder "
+                          "is refused, so that no run is lost or mixed with another)")
+    run.add_argument("--force", action="store_true",
+                     help=f"run even when the cost estimate is beyond {MAX_WALL_HOURS:g} h or "
+                          f"{MAX_PARTICLES:,} particles on this machine")
+    run.add_argument("--checkpoint-every", type=float, metavar="T",
+                     help="write the whole state every T s of simulated time (and when stopped by a signal), "
+                          "so that `oceansph resume FOLDER` can go on")
+    run.add_argument("--dry-run", action="store_true",
+                     help="check the parameters and print the cost estimate; build and run nothing")
+    res = sub.add_parser("resume", help="go on with a stopped or killed run from its checkpoint",
+                         description="Go on with the run in FOLDER from its last checkpoint (a run started with "
+                                     "--checkpoint-every): the result equals the uninterrupted run's to the last bit. "
+                                     "SIGINT / SIGTERM stop a run after its current step with status 'interrupted' "
+                                     "(exit 130 / 143).")
+    res.add_argument("folder", type=Path)
+    res.add_argument("--checkpoint-every", type=float, metavar="T", help="checkpoint interval (default: the run's)")
+    res.add_argument("--quiet", action="store_true", help="no progress line")
     rep = sub.add_parser("report", help="recompute a run folder's figures and plots",
                          description="Recompute summary.json figures and PNG plots of a run folder from its run.h5.")
     rep.add_argument("folder", type=Path)
@@ -50,35 +70,67 @@ def _list(show_params: bool) -> int:
     return 0
 
 
+def _scene_values(study: str) -> tuple[str, dict]:
+    """(study name, parameters) of a study name or a scene file's path."""
+    if study.endswith(".toml") or "/" in study or Path(study).exists():
+        return read_toml(Path(study))
+    return study, {}
+
+
 def _run(args: argparse.Namespace) -> int:
     from .registry import get_study
-    from .runner import run_study
+    from .runner import exit_status, prepare, run_study
 
-    values: dict = {}
-    name = args.study
-    if name.endswith(".toml"):
-        name, values = read_toml(Path(name))
+    name, values = _scene_values(args.study)
     try:
         study = get_study(name)
     except KeyError as err:
-        print(f"error: {err.args[0]}", file=sys.stderr)
-        return 2
+        raise ParameterError(err.args[0]) from None
     if args.quick:
         values |= study.quick
-    if args.dx is not None:
-        values["dx"] = args.dx
-    if args.t_end is not None:
-        values["t_end"] = args.t_end
-    values |= parse_overrides(args.overrides)
+    overrides = parse_overrides(args.overrides)
+    for flag, key in ((args.dx, "dx"), (args.t_end, "t_end")):
+        if flag is None:
+            continue
+        if key in overrides and _differs(overrides[key], flag):
+            raise ParameterError(f"{key}: --{key.replace('_', '-')} {flag:g} and --set {key}={overrides[key]} disagree")
+        values[key] = flag
+    values |= overrides
+    if args.dry_run:
+        ready = prepare(name, values, force=args.force)
+        for w in ready.warnings:
+            print(f"warning: {w}", file=sys.stderr)
+        print(ready.plan.describe().replace("cost:", "cost (estimated before the build):"))
+        return 0
     folder = args.out or Path("runs") / name
-    summary = run_study(name, values, folder, progress=not args.quiet)
+    summary = run_study(name, values, folder, progress=not args.quiet, overwrite=args.overwrite, force=args.force,
+                        checkpoint_every=args.checkpoint_every, announce=_say)
+    return _finish(summary, folder)
+
+
+def _differs(text: str, value: float) -> bool:
+    try:
+        return float(text) != value
+    except ValueError:
+        return True
+
+
+def _say(text: str) -> None:
+    print(text, file=sys.stderr, flush=True)
+
+
+def _finish(summary: dict, folder: Path) -> int:
+    from .runner import exit_status
+
     keys = [k for k in summary if k not in ("parameters",)]
     print(json.dumps({k: summary[k] for k in keys}, indent=2))
     print(f"run folder: {folder}")
-    if summary["status"] != "completed":
+    if summary["status"] == "interrupted":
+        print(f"interrupted: {summary['error']}; summary.json and run.h5 hold the run so far"
+              + (f"; `oceansph resume {folder}` goes on" if summary.get("checkpoint_every") else ""), file=sys.stderr)
+    elif summary["status"] != "completed":
         print(f"error: {summary['error']}", file=sys.stderr)
-        return 1
-    return 0
+    return exit_status(summary)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -88,6 +140,11 @@ def main(argv: list[str] | None = None) -> int:
             return _list(args.params)
         if args.command == "run":
             return _run(args)
+        if args.command == "resume":
+            from .runner import resume_study
+
+            return _finish(resume_study(args.folder, progress=not args.quiet, checkpoint_every=args.checkpoint_every,
+                                        announce=_say), args.folder)
         if args.command == "report":
             from .runner import report_folder
 
@@ -100,6 +157,9 @@ def main(argv: list[str] | None = None) -> int:
     except ParameterError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import ClassVar
 from pathlib import Path
 
 import numpy as np
@@ -53,6 +54,9 @@ class Params(Numerics):
     Numerics for dt_mode); t_end None: 8 sqrt(H/g); probes every ``probe_interval`` t*;
     ``smoothing``: width in t* of the running mean the peak figures are taken from
     (after a running median over 0.01 t* that removes contact spikes)."""
+
+    PAPER_DT: ClassVar[float | None] = PAPER_DT
+    PAPER_DX: ClassVar[float | None] = PAPER_DX
 
     dx: float = PAPER_DX
     H: float = 0.3
@@ -98,8 +102,15 @@ class Params(Numerics):
         return self.t_end if self.t_end is not None else 8.0 * self.time_scale
 
     @property
-    def step(self) -> float | None:
-        return self.time_step(PAPER_DT, PAPER_DX)
+    def depth_scale(self) -> float:
+        return self.H
+
+    @property
+    def particle_estimate(self) -> int:
+        """The water column and the box's wall layers (closed lid)."""
+        t = self.wall_layers * self.dx
+        walls = (self.tank + 2 * t) * (self.height + 2 * t) - self.tank * self.height
+        return int((self.L * self.H + walls) / self.dx ** 2)
 
 
 def build(p: Params) -> Scene:

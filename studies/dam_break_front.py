@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import ClassVar
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +34,9 @@ class Params(Numerics):
     free-slip bed the front runs at the inviscid speed dZ/dT = 1.94 (Ritter's 2), ahead of
     the experiment's 1.70; water's viscosity at the experiment's size gives 1.77."""
 
+    PAPER_DT: ClassVar[float | None] = PAPER_DT
+    PAPER_DX: ClassVar[float | None] = PAPER_DX
+
     dx: float = 0.00142875
     a: float = 0.05715
     height_ratio: float = 2.0
@@ -51,6 +55,17 @@ class Params(Numerics):
         require(self.tank_length is None or self.tank_length >= need, "tank_length",
                 f"{self.tank_length} m is shorter than the front's run in the data ({need:.3g} m)")
         require(self.t_end is None or self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
+
+    @property
+    def depth_scale(self) -> float:
+        return self.height_ratio * self.a
+
+    @property
+    def particle_estimate(self) -> int:
+        """The column and the box's three wall layers (closed lid at 1.5 times the column)."""
+        t = 3 * self.dx
+        h = 1.5 * self.depth_scale
+        return int((self.a * self.depth_scale + (self.tank + 2 * t) * (h + 2 * t) - self.tank * h) / self.dx ** 2)
 
     @property
     def time_scale(self) -> float:
@@ -82,7 +97,7 @@ def build(p: Params) -> Scene:
     c0 = opt.c_max
     solver = water_in_box(opt, (0.0, 0.0, p.a, height), (p.tank, 1.5 * height), 3,
                           closed_top=True, still_level=height)
-    dt = p.time_step(PAPER_DT, PAPER_DX)
+    dt = p.step
     params = asdict(p) | {"c0": c0, "dt_used": dt, "t_end_used": p.run_time}
     return Scene("dam_break_front", solver, p.run_time, dt, params, [SurgeFront("front", 2.0 * p.dx), MaxSpeed()],
                  Schedule(steps=10), Schedule(interval=p.run_time / 5), cfl=p.cfl)

@@ -41,13 +41,25 @@ class Params(Numerics):
         require(self.wall_layers >= 3, "wall_layers", "need at least 3 layers to fill the kernel support (h = 1.5 dx)")
 
 
+    @property
+    def depth_scale(self) -> float:
+        return self.depth
+
+    @property
+    def particle_estimate(self) -> int:
+        """The water and the walls of an open box 1.5 d high."""
+        t = self.wall_layers * self.dx
+        h = 1.5 * self.depth
+        return int((self.width * self.depth + (self.width + 2 * t) * (h + t) - self.width * h) / self.dx ** 2)
+
+
 def build(p: Params) -> Scene:
     opt = p.fluid_options(p.depth)
     c0 = opt.c_max
     solver = water_in_box(opt, (0.0, 0.0, p.width, p.depth), (p.width, 1.5 * p.depth), p.wall_layers,
                           closed_top=False, still_level=p.depth)
     probes = [PressureProbe("p_bottom", 0.5 * p.width, 0.0), MaxSpeed()]
-    return Scene("hydrostatic", solver, p.t_end, p.time_step(), asdict(p) | {"c0": c0}, probes,
+    return Scene("hydrostatic", solver, p.t_end, p.step, asdict(p) | {"c0": c0}, probes,
                  Schedule(interval=p.t_end / 200), Schedule(interval=p.t_end / 4), cfl=p.cfl)
 
 

@@ -1,12 +1,17 @@
 """The SPH numerics every study shares, as one parameter block."""
 from __future__ import annotations
 
+import math
+import warnings
 from dataclasses import dataclass
+from typing import ClassVar
 
 from fluid import FluidOptions
 
-from .params import require
+from .params import ParameterError, ParameterWarning, require
 from .tank import sound_speed, water_eos
+
+MIN_C0_FACTOR = 10.0  # c0 >= 10 sqrt(g d): Mach <= 0.14, density within about 1 % (Monaghan 1994)
 
 
 @dataclass
@@ -16,7 +21,16 @@ class Numerics:
     sqrt(g d) with the study's depth scale d; wall_shear (FluidOptions); mu: laminar dynamic viscosity
     (Pa s) or None; g (m/s^2).  Time step: dt_mode "fixed" uses dt (s), or where dt is
     None the study's paper dt scaled with dx (a constant CFL number); "cfl" takes each
-    step's dt from eqs. 17-19 with the CFL number ``cfl``."""
+    step's dt from eqs. 17-19 with the CFL number ``cfl``.
+
+    A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
+    scaled with), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a dx, or None), ``run_time``
+    (s) and ``particle_estimate`` (particles, walls counted, before anything is built);
+    ``check_run`` (called by ``params.resolve``) checks the engine's options and the time
+    step against them."""
+
+    PAPER_DT: ClassVar[float | None] = None
+    PAPER_DX: ClassVar[float | None] = None
 
     dx: float = 0.01
     h_factor: float = 1.5
@@ -35,7 +49,7 @@ class Numerics:
     def __post_init__(self) -> None:
         require(self.dx > 0, "dx", f"must be positive, got {self.dx}")
         require(self.c0_factor > 0, "c0_factor", f"must be positive, got {self.c0_factor}")
-        require(self.g >= 0, "g", f"must be >= 0, got {self.g}")
+        require(self.g > 0, "g", f"must be positive (m/s^2): every study stands on gravity, got {self.g}")
         require(self.dt_mode in ("fixed", "cfl"), "dt_mode", f"must be 'fixed' or 'cfl', got {self.dt_mode!r}")
         require(self.dt is None or self.dt > 0, "dt", f"must be positive, got {self.dt}")
         require(0 < self.cfl <= 1, "cfl", f"must be in (0, 1], got {self.cfl}")
@@ -49,6 +63,48 @@ class Numerics:
         require(paper_dt is not None and paper_dx is not None, "dt",
                 "dt_mode 'fixed' needs a dt for this study (or set dt_mode=cfl)")
         return paper_dt * self.dx / paper_dx
+
+    @property
+    def depth_scale(self) -> float:
+        """The depth c0 is scaled with (m)."""
+        raise NotImplementedError(f"{type(self).__name__} must say its depth_scale")
+
+    @property
+    def run_time(self) -> float:
+        """Simulated time of the run (s)."""
+        return float(getattr(self, "t_end"))
+
+    @property
+    def particle_estimate(self) -> int:
+        """Particles the scene will hold (walls counted), from its areas, before it is built."""
+        raise NotImplementedError(f"{type(self).__name__} must say its particle_estimate")
+
+    @property
+    def step(self) -> float | None:
+        """The fixed dt (s) of the run, or None (dt_mode "cfl")."""
+        return self.time_step(self.PAPER_DT, self.PAPER_DX)
+
+    def check_run(self) -> FluidOptions:
+        """Check what only the engine's options tell: each option as FluidOptions reads it and
+        the fixed time step against the stability limit of eqs. 17-19 (ParameterError naming
+        the field); warn where c0 is below 10 sqrt(g d).  Returns the options."""
+        try:
+            opt = self.fluid_options(self.depth_scale)
+        except ValueError as err:
+            raise ParameterError(str(err)) from None
+        if self.c0_factor < MIN_C0_FACTOR:
+            warnings.warn(f"c0_factor: {self.c0_factor:g} < {MIN_C0_FACTOR:g} puts the Mach number at "
+                          f"{math.sqrt(2) / self.c0_factor:.2f}: density will vary by more than 1 % and the "
+                          f"pressure will carry it (weak compressibility needs c0 >= 10 u_max)", ParameterWarning)
+        dt = self.step
+        limit = opt.max_stable_dt(0.0, cfl=self.cfl)
+        if dt is not None and dt > limit * (1 + 1e-9):
+            acoustic = self.cfl * opt.h / opt.c_max
+            field = "mu" if self.mu is not None and limit < acoustic * (1 - 1e-9) and self.dt is None else "dt"
+            raise ParameterError(f"{field}: the fixed dt {dt:.4g} s is above the stable limit {limit:.4g} s of "
+                                 f"eqs. 17-19 (h = {opt.h:.4g} m, c0 = {opt.c_max:.4g} m/s, mu = {self.mu}, "
+                                 f"CFL {self.cfl:g}); set a smaller dt or dt_mode=cfl")
+        return opt
 
     def fluid_options(self, depth_scale: float) -> FluidOptions:
         """FluidOptions for water with c0 = c0_factor sqrt(g depth_scale) and gravity along -z."""

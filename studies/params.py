@@ -13,6 +13,10 @@ class ParameterError(ValueError):
     """An unknown key or an invalid value, named."""
 
 
+class ParameterWarning(UserWarning):
+    """A valid parameter that changes what a run means (printed before the run)."""
+
+
 def _convert(name: str, text: Any, kind: type) -> Any:
     options = get_args(kind)
     if options:  # Optional[...] / unions: try each non-None type
@@ -36,6 +40,8 @@ def _convert(name: str, text: Any, kind: type) -> Any:
             if str(text).lower() in ("0", "false", "no", "off"):
                 return False
             raise ValueError
+        if kind in (int, float) and isinstance(text, (bool, list, dict)):
+            raise ValueError  # TOML's true is not 1.0, nor a list a number
         if kind is int:
             if isinstance(text, float) and not text.is_integer():
                 raise ValueError
@@ -46,6 +52,8 @@ def _convert(name: str, text: Any, kind: type) -> Any:
                 raise ValueError
             return v
         if kind is str:
+            if not isinstance(text, (str, int, float)) or isinstance(text, bool):
+                raise ValueError
             return str(text)
     except (TypeError, ValueError):
         raise ParameterError(f"{name}: cannot read {text!r} as {kind.__name__}") from None
@@ -61,30 +69,50 @@ def resolve(cls: type, values: dict[str, Any]) -> Any:
         raise ParameterError(f"{unknown[0]}: unknown parameter of {cls.__name__} (known: {', '.join(sorted(fields))})")
     kwargs = {k: _convert(k, v, hints[k]) for k, v in values.items()}
     try:
-        return cls(**kwargs)
+        params = cls(**kwargs)
+        check = getattr(params, "check_run", None)
+        if check is not None:  # what the engine's options and the time step tell (studies.numerics)
+            check()
+        return params
     except ParameterError:
         raise
-    except ValueError as err:
+    except (ValueError, ZeroDivisionError, OverflowError) as err:
         raise ParameterError(str(err)) from None
 
 
 def parse_overrides(pairs: list[str]) -> dict[str, str]:
     """``key=value`` strings to a dict; a malformed one is named."""
-    out = {}
+    out: dict[str, str] = {}
     for pair in pairs:
         if "=" not in pair:
             raise ParameterError(f"{pair}: expected key=value")
-        k, v = pair.split("=", 1)
-        out[k.strip()] = v.strip()
+        k, v = (part.strip() for part in pair.split("=", 1))
+        if not k:
+            raise ParameterError(f"{pair}: expected key=value, the key is empty")
+        if k in out and out[k] != v:
+            raise ParameterError(f"{k}: set twice ({out[k]!r} and {v!r}); give it once")
+        out[k] = v
     return out
 
 
 def read_toml(path: Path) -> tuple[str, dict[str, Any]]:
     """(study name, parameters) from a scene file with a ``study = "..."`` key."""
+    path = Path(path)
+    if not path.exists():
+        raise ParameterError(f"{path}: no such scene file")
+    if not path.is_file():
+        raise ParameterError(f"{path}: not a file (a scene is a .toml file)")
     try:
-        data = tomllib.loads(Path(path).read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as err:
+        raise ParameterError(f"{path}: not UTF-8 text ({err.reason} at byte {err.start}); TOML files are UTF-8") from None
+    except OSError as err:
+        raise ParameterError(f"{path}: cannot read it ({err.strerror})") from None
     except tomllib.TOMLDecodeError as err:
         raise ParameterError(f"{path}: not valid TOML: {err}") from None
+    nested = sorted(k for k, v in data.items() if isinstance(v, dict))
+    if nested:
+        raise ParameterError(f"{nested[0]}: a table; a scene's parameters are plain key = value lines")
     study = data.pop("study", None)
     if not isinstance(study, str):
         raise ParameterError(f"study: the scene file {path} must name its study (study = \"dam_break\")")

@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import asdict, dataclass, replace
+from typing import ClassVar
 from pathlib import Path
 
 import numpy as np
@@ -25,11 +26,12 @@ from wavemaker import (
     harmonic_fits_by_window,
     reflection_from_array,
     wave_for_piston,
+    wave_regime,
     wavelength,
     zero_upcrossing,
 )
 
-from .params import parse_floats, require
+from .params import ParameterError, ParameterWarning, parse_floats, require
 from .plots import curves, particles
 from .numerics import Numerics
 from .registry import Study
@@ -40,6 +42,9 @@ PAPER_DX = 0.01
 PAPER_DT = 1e-4
 ENVELOPE_START = 0.5  # m from the piston
 ENVELOPE_END_GAP = 0.5  # m before the beach's toe, where shoaling begins
+MIN_WAVELENGTH_DX = 20  # particles per wavelength below which a run is refused
+MIN_HEIGHT_DX = 3  # particles per wave height below which a run is refused
+GOOD_HEIGHT_DX = 6  # ... below which it is warned about
 WATER_MU = 1.0e-3  # Pa s: the bed layer of real water where a run has no laminar viscosity
 
 
@@ -64,6 +69,9 @@ class Params(Numerics):
     The water fills whole lattice rows: its still level is `still_water_level`, d rounded to
     a multiple of dx (0.28 m for d = 0.27 m at dx = 0.02 m), and the fluid starts hydrostatic
     below that level, the lattice's top face."""
+
+    PAPER_DT: ClassVar[float | None] = PAPER_DT
+    PAPER_DX: ClassVar[float | None] = PAPER_DX
 
     dx: float = 0.01
     depth: float = 0.27
@@ -100,6 +108,7 @@ class Params(Numerics):
         require(self.dx <= self.depth / 10, "dx", f"{self.dx} m is too coarse for d = {self.depth} m (need dx <= d/10)")
         require(self.H > 0 and self.T > 0, "H", "wave height and period must be positive")
         require(self.order in (1, 2), "order", f"piston theory order must be 1 or 2, got {self.order}")
+        self.check_wave()
         require(self.beach_slope > 0, "beach_slope", "must be positive (run 1:beach_slope)")
         require(self.flat_length > 0, "flat_length", "must be positive")
         require(self.envelope_spacing >= 0, "envelope_spacing", f"must be zero or positive (m), got {self.envelope_spacing}")
@@ -124,6 +133,49 @@ class Params(Numerics):
                 < self.flat_length, "reflection_x", f"the reflection array ({self.reflection_x} m + L/4) must lie "
                 f"on the flat bed (0, {self.flat_length}) m")
         require(self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
+        require(self.theory_order >= 1, "theory_order",
+                f"the stream function needs at least 1 Fourier mode, got {self.theory_order}")
+        require(self.probe_interval > 0, "probe_interval", f"must be positive (s), got {self.probe_interval}")
+        require(self.snapshot_interval > 0, "snapshot_interval", f"must be positive (s), got {self.snapshot_interval}")
+        require(self.ramp_periods >= 0, "ramp_periods", f"must be zero or positive, got {self.ramp_periods}")
+
+    def check_wave(self) -> None:
+        """The wave against its theory: below Miche's (1944) breaking limit, its height and
+        length resolved by the lattice (errors); the piston theory's own validity checks
+        (Madsen's range, Stokes II, the free harmonic: WaveTheoryWarning) are raised here, before
+        the run, and printed."""
+        regime = wave_regime(self.depth, self.H, self.T, self.g)
+        require(regime.miche_ratio < 1.0, "H", f"{self.H} m is past Miche's breaking limit H/L = 0.142 tanh(kd) = "
+                f"{0.142 * math.tanh(regime.kd):.4g} for d = {self.depth} m, T = {self.T} s (H/L = "
+                f"{regime.steepness:.4g}): the piston's theory and the reference waves do not hold for a breaking wave")
+        length = regime.wavelength
+        require(length >= MIN_WAVELENGTH_DX * self.dx, "dx", f"{self.dx} m resolves the wavelength {length:.4g} m by "
+                f"{length / self.dx:.3g} particles (need >= {MIN_WAVELENGTH_DX})")
+        require(self.H >= MIN_HEIGHT_DX * self.dx, "H", f"{self.H} m is {self.H / self.dx:.3g} dx high (dx = "
+                f"{self.dx} m; need >= {MIN_HEIGHT_DX} dx to resolve the wave)")
+        if self.H < GOOD_HEIGHT_DX * self.dx:
+            warnings.warn(f"H: the wave is {self.H / self.dx:.3g} dx high (< {GOOD_HEIGHT_DX}): expect its height "
+                          f"several per cent low from the free surface's smoothing (the paper has H/dx = 10)",
+                          ParameterWarning, stacklevel=2)
+        try:
+            self.piston()  # Madsen's and Stokes' validity warnings
+        except ValueError as err:
+            raise ParameterError(str(err)) from None
+
+    @property
+    def depth_scale(self) -> float:
+        return self.depth
+
+    @property
+    def particle_estimate(self) -> int:
+        """Water over the flat bed and the beach, three wall layers along the bed, the beach's end
+        wall and the piston (the solids carved out of the water are left in: an upper bound)."""
+        top = self.depth + self.freeboard
+        flat, run = self.flat_length, self.depth * self.beach_slope
+        water = self.depth * (flat + 0.5 * run)
+        bed_length = 0.5 + flat + math.hypot(top * self.beach_slope, top)
+        walls = 3 * self.dx * (bed_length + 2 * top)
+        return int((water + walls) / self.dx ** 2)
 
     def reflection_array(self, wave_length: float) -> list[float]:
         """Gauges of the Mansard & Funke (1980) array (m) for waves wave_length L long: x,
@@ -292,7 +344,7 @@ def build_tank(p: Params, solids: tuple[TankSolid, ...] = (), gauge_skip: tuple[
     params = asdict(p) | {"c0": c0, "still_water_level": level, "stroke_theory": piston.stroke,
                           "wavelength_theory": piston.wavelength,
                           "madsen_e2": piston.second_order_amplitude} | extra
-    dt = p.time_step(PAPER_DT, PAPER_DX)
+    dt = p.step
     params["dt_used"] = dt
     return Tank(solver, piston, {PISTON_GROUP: motion}, probes, params, dt, groups, top)
 
@@ -515,4 +567,4 @@ class FloatingBoxTankParams(Params):
 STUDY = Study("wave_tank", "the paper's wave tank (Fig. 11-14): piston waves vs stream function / Stokes II",
               Params, build, report, quick={"dx": 0.025, "t_end": 0.05})
 STUDY_FB = Study("wave_tank_fb", "the floating-box wave tank without the box (d = 0.4 m, T = 1.2 s)",
-                 FloatingBoxTankParams, build, report, quick={"dx": 0.04, "t_end": 0.05})
+                 FloatingBoxTankParams, build, report, quick={"dx": 0.03, "t_end": 0.05})
