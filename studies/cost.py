@@ -7,6 +7,7 @@ the README's benchmarks (2 cores).  A run whose estimate is beyond ``MAX_PARTICL
 ``MAX_WALL_HOURS`` is refused unless the user insists (``oceansph run --force``)."""
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -53,7 +54,8 @@ class Plan:
 def plan(study: str, params: Any, particles: int | None = None) -> Plan:
     """The Plan of ``params`` (a study's Params after ``resolve``); ``particles``: the exact count
     once the scene is built (default: the Params' estimate)."""
-    n = int(particles if particles is not None else params.particle_estimate)
+    n = float(particles if particles is not None else params.particle_estimate)
+    n = int(n) if n < 1e18 else int(1e18)  # an unbounded (or NaN) estimate is refused as beyond any machine
     dt = params.step
     bound = dt is None
     if bound:
@@ -68,7 +70,9 @@ def refuse_absurd(p: Plan, params: Any) -> None:
     wall time), with how to run it anyway."""
     insist = "; add --force to run it anyway"
     if p.particles > MAX_PARTICLES:
-        raise ParameterError(f"dx: {params.dx:g} m gives about {p.particles:,} particles, beyond the "
+        field = _grown_extent(params)
+        size = "" if field == "dx" else f" with {field} = {getattr(params, field):g}"
+        raise ParameterError(f"{field}: dx = {params.dx:g} m{size} gives about {p.particles:,} particles, beyond the "
                              f"{MAX_PARTICLES:,} this machine holds comfortably{insist}")
     hours = p.wall_s / 3600.0
     if hours > MAX_WALL_HOURS:
@@ -81,6 +85,19 @@ def refuse_absurd(p: Plan, params: Any) -> None:
                "dx": f"dx = {params.dx:g} m gives {p.particles:,} particles"}[field]
         raise ParameterError(f"{field}: {why}: about {_duration(p.wall_s)} on this machine, beyond the "
                              f"{MAX_WALL_HOURS:g} h limit{insist}")
+
+
+def _grown_extent(params: Any) -> str:
+    """The size parameter furthest above its default (more than 10 times), else "dx"."""
+    best, ratio = "dx", 10.0
+    for f in dataclasses.fields(params):
+        value = getattr(params, f.name)
+        if f.name == "dx" or isinstance(value, bool) or not isinstance(value, (int, float)):
+            continue
+        if isinstance(f.default, (int, float)) and not isinstance(f.default, bool) and f.default > 0 and value > 0:
+            if value / f.default > ratio:
+                best, ratio = f.name, value / f.default
+    return best
 
 
 def record_rate(study: str, rate: float, wall_s: float) -> None:

@@ -74,8 +74,11 @@ class Params(Numerics):
         require(self.H > 0 and self.L > 0, "H", "the water column needs positive H and L")
         require(self.L <= self.tank, "L", f"water ({self.L} m long) outside the tank ({self.tank} m)")
         require(self.H <= self.height, "H", f"water ({self.H} m high) outside the tank ({self.height} m)")
+        require(self.L >= 4 * self.dx, "L", f"{self.L} m is fewer than 4 particles long (dx = {self.dx} m)")
         require(self.dx <= self.H / 10, "dx", f"{self.dx} m is too coarse for H = {self.H} m (need dx <= H/10)")
         require(self.wall_layers >= 3, "wall_layers", "need at least 3 layers to fill the kernel support (h = 1.5 dx)")
+        require(self.wall_layers <= 10, "wall_layers", f"{self.wall_layers} layers: 3 fill the kernel support, "
+                "more than 10 only cost particles")
         require(self.t_end is None or self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
         require(self.snapshot_interval > 0, "snapshot_interval", "must be positive")
         require(0 < self.probe_interval <= 0.01, "probe_interval",
@@ -106,11 +109,11 @@ class Params(Numerics):
         return self.H
 
     @property
-    def particle_estimate(self) -> int:
+    def particle_estimate(self) -> float:
         """The water column and the box's wall layers (closed lid)."""
         t = self.wall_layers * self.dx
         walls = (self.tank + 2 * t) * (self.height + 2 * t) - self.tank * self.height
-        return int((self.L * self.H + walls) / self.dx ** 2)
+        return (self.L * self.H + walls) / self.dx ** 2
 
 
 def build(p: Params) -> Scene:

@@ -61,11 +61,11 @@ class Params(Numerics):
         return self.height_ratio * self.a
 
     @property
-    def particle_estimate(self) -> int:
+    def particle_estimate(self) -> float:
         """The column and the box's three wall layers (closed lid at 1.5 times the column)."""
         t = 3 * self.dx
         h = 1.5 * self.depth_scale
-        return int((self.a * self.depth_scale + (self.tank + 2 * t) * (h + 2 * t) - self.tank * h) / self.dx ** 2)
+        return (self.a * self.depth_scale + (self.tank + 2 * t) * (h + 2 * t) - self.tank * h) / self.dx ** 2
 
     @property
     def time_scale(self) -> float:

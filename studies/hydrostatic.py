@@ -36,9 +36,12 @@ class Params(Numerics):
     def __post_init__(self) -> None:
         super().__post_init__()
         require(self.depth > 0 and self.width > 0, "depth", "depth and width must be positive")
+        require(self.width >= 4 * self.dx, "width", f"{self.width} m is fewer than 4 particles wide (dx = {self.dx} m)")
         require(self.dx <= self.depth / 8, "dx", f"{self.dx} m is too coarse for a depth of {self.depth} m (need dx <= d/8)")
         require(self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
         require(self.wall_layers >= 3, "wall_layers", "need at least 3 layers to fill the kernel support (h = 1.5 dx)")
+        require(self.wall_layers <= 10, "wall_layers", f"{self.wall_layers} layers: 3 fill the kernel support, "
+                "more than 10 only cost particles")
 
 
     @property
@@ -46,11 +49,11 @@ class Params(Numerics):
         return self.depth
 
     @property
-    def particle_estimate(self) -> int:
+    def particle_estimate(self) -> float:
         """The water and the walls of an open box 1.5 d high."""
         t = self.wall_layers * self.dx
         h = 1.5 * self.depth
-        return int((self.width * self.depth + (self.width + 2 * t) * (h + t) - self.width * h) / self.dx ** 2)
+        return (self.width * self.depth + (self.width + 2 * t) * (h + t) - self.width * h) / self.dx ** 2
 
 
 def build(p: Params) -> Scene:

@@ -11,6 +11,7 @@ from fluid import FluidOptions
 from .params import ParameterError, ParameterWarning, require
 from .tank import sound_speed, water_eos
 
+MIN_DX = 1e-5  # m
 MIN_C0_FACTOR = 10.0  # c0 >= 10 sqrt(g d): Mach <= 0.14, density within about 1 % (Monaghan 1994)
 
 
@@ -47,7 +48,8 @@ class Numerics:
     cfl: float = 0.25
 
     def __post_init__(self) -> None:
-        require(self.dx > 0, "dx", f"must be positive, got {self.dx}")
+        require(self.dx >= MIN_DX, "dx", f"must be at least {MIN_DX:g} m (a particle of SPH is a parcel of water, "
+                f"not a molecule), got {self.dx}")
         require(self.c0_factor > 0, "c0_factor", f"must be positive, got {self.c0_factor}")
         require(self.g > 0, "g", f"must be positive (m/s^2): every study stands on gravity, got {self.g}")
         require(self.dt_mode in ("fixed", "cfl"), "dt_mode", f"must be 'fixed' or 'cfl', got {self.dt_mode!r}")
@@ -75,7 +77,7 @@ class Numerics:
         return float(getattr(self, "t_end"))
 
     @property
-    def particle_estimate(self) -> int:
+    def particle_estimate(self) -> float:
         """Particles the scene will hold (walls counted), from its areas, before it is built."""
         raise NotImplementedError(f"{type(self).__name__} must say its particle_estimate")
 
@@ -109,6 +111,8 @@ class Numerics:
     def fluid_options(self, depth_scale: float) -> FluidOptions:
         """FluidOptions for water with c0 = c0_factor sqrt(g depth_scale) and gravity along -z."""
         c0 = sound_speed(self.c0_factor, self.g, depth_scale)
+        require(math.isfinite(c0) and c0 > 0, "c0_factor", f"c0 = c0_factor sqrt(g d) = {c0:g} m/s (c0_factor "
+                f"{self.c0_factor:g}, g = {self.g:g} m/s^2, d = {depth_scale:g} m) must be positive and finite")
         return FluidOptions(dx=self.dx, phases=(water_eos(c0),), h_factor=self.h_factor, kernel=self.kernel,
                             gravity=(0.0, -self.g), alpha=self.alpha, delta=self.delta, delta_form=self.delta_form,
                             wall_shear=self.wall_shear, mu=None if self.mu is None else (self.mu,))

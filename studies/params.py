@@ -74,10 +74,31 @@ def resolve(cls: type, values: dict[str, Any]) -> Any:
         if check is not None:  # what the engine's options and the time step tell (studies.numerics)
             check()
         return params
-    except ParameterError:
-        raise
-    except (ValueError, ZeroDivisionError, OverflowError) as err:
-        raise ParameterError(str(err)) from None
+    except ParameterError as err:
+        raise _named(err, kwargs, cls) from None
+    except (ValueError, ZeroDivisionError, OverflowError) as err:  # arithmetic on a value out of any sane range
+        raise _named(err, kwargs, cls) from None
+
+
+def _named(err: Exception, given: dict[str, Any], cls: type) -> ParameterError:
+    """``err`` as a ParameterError that names a field: its own where it names one, else the
+    given number furthest (in orders of magnitude) from its field's default."""
+    text = str(err)
+    fields = {f.name: f.default for f in dataclasses.fields(cls)}
+    if text.split(":", 1)[0].strip() in fields:
+        return err if isinstance(err, ParameterError) else ParameterError(text)
+
+    def distance(item: tuple[str, Any]) -> float:
+        name, value = item
+        default = fields[name]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            return -1.0
+        if not isinstance(default, (int, float)) or isinstance(default, bool) or default == 0 or value == 0:
+            return 0.0
+        return abs(math.log10(abs(value) / abs(default)))
+
+    name, value = max(given.items(), key=distance, default=("parameters", None))
+    return ParameterError(f"{name}: {value!r} puts the scene out of range ({type(err).__name__}: {text})")
 
 
 def parse_overrides(pairs: list[str]) -> dict[str, str]:

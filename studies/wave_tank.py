@@ -108,17 +108,23 @@ class Params(Numerics):
         require(self.dx <= self.depth / 10, "dx", f"{self.dx} m is too coarse for d = {self.depth} m (need dx <= d/10)")
         require(self.H > 0 and self.T > 0, "H", "wave height and period must be positive")
         require(self.order in (1, 2), "order", f"piston theory order must be 1 or 2, got {self.order}")
+        require(self.H < self.depth, "H", f"a wave {self.H} m high in water {self.depth} m deep is higher than the "
+                f"depth (waves break at H/d = 0.78 in shallow water)")
+        require(self.T < 100 * math.sqrt(self.depth / self.g), "T", f"{self.T} s is a tide, not a wave, in "
+                f"{self.depth} m of water (T sqrt(g/d) > 100)")
         self.check_wave()
         require(self.beach_slope > 0, "beach_slope", "must be positive (run 1:beach_slope)")
         require(self.flat_length > 0, "flat_length", "must be positive")
-        require(self.envelope_spacing >= 0, "envelope_spacing", f"must be zero or positive (m), got {self.envelope_spacing}")
+        require(self.envelope_spacing == 0 or self.envelope_spacing >= 2 * self.dx, "envelope_spacing",
+                f"must be 0 (no envelope gauges) or at least 2 dx = {2 * self.dx:g} m (closer gauges read the same "
+                f"particles), got {self.envelope_spacing}")
         require(self.freeboard > self.H, "freeboard", f"beach must rise above the wave crests (> H = {self.H} m)")
         xs = self.gauge_positions
         require(all(0 < x < self.flat_length for x in xs) and len(xs) >= 1, "gauges",
                 f"gauge positions {xs} must lie on the flat bed (0, {self.flat_length}) m")
         require(0 < self.velocity_gauge_z < self.depth, "velocity_gauge_z", "must be between bed and still water")
-        require(self.velocity_array_count == 0 or self.velocity_array_count >= 2, "velocity_array_count",
-                f"must be 0 (no array) or at least 2, got {self.velocity_array_count}")
+        require(self.velocity_array_count == 0 or 2 <= self.velocity_array_count <= 50, "velocity_array_count",
+                f"must be 0 (no array) or 2 to 50, got {self.velocity_array_count}")
         require(self.velocity_array_half_width > 0 and all(0 < x < self.flat_length for x in self.velocity_array),
                 "velocity_array_half_width", f"the velocity array {self.velocity_array} m must lie on the flat bed "
                 f"(0, {self.flat_length}) m")
@@ -167,7 +173,7 @@ class Params(Numerics):
         return self.depth
 
     @property
-    def particle_estimate(self) -> int:
+    def particle_estimate(self) -> float:
         """Water over the flat bed and the beach, three wall layers along the bed, the beach's end
         wall and the piston (the solids carved out of the water are left in: an upper bound)."""
         top = self.depth + self.freeboard
@@ -175,7 +181,7 @@ class Params(Numerics):
         water = self.depth * (flat + 0.5 * run)
         bed_length = 0.5 + flat + math.hypot(top * self.beach_slope, top)
         walls = 3 * self.dx * (bed_length + 2 * top)
-        return int((water + walls) / self.dx ** 2)
+        return (water + walls) / self.dx ** 2
 
     def reflection_array(self, wave_length: float) -> list[float]:
         """Gauges of the Mansard & Funke (1980) array (m) for waves wave_length L long: x,
