@@ -2,14 +2,19 @@
 from __future__ import annotations
 
 import ctypes
+import os
 import shutil
+import tempfile
 import weakref
+import xml.etree.ElementTree as ET
+import zipfile
+import zlib
 from collections import deque
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
-from fmpy import calloc, extract, free, read_model_description
+from fmpy import calloc, extract, free, platform, read_model_description, sharedLibraryExtension, supported_platforms
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -17,7 +22,7 @@ from fmpy.fmi2 import (
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
 )
-from fmpy.model_description import ModelDescription, ModelVariable
+from fmpy.model_description import ModelDescription, ModelVariable, ValidationError
 from numpy.typing import NDArray
 
 from bodies.dynamics import parameter_names, parameter_values
@@ -31,8 +36,91 @@ OUTPUT_NAMES = ("x", "z", "theta", "vx", "vz", "omega")
 ACCELERATION_NAMES = ("ax", "az", "alpha")
 
 
+MODEL_DESCRIPTION = "modelDescription.xml"
+_ZIP_ERRORS = (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, OSError)
+"""What zipfile raises on a damaged archive (a bad header, a bad deflate stream, a cut-off member)."""
+
+
 class FMUError(RuntimeError):
     """An FMU that cannot serve as a body: load failure, wrong kind, missing variables, failed call."""
+
+
+def _one_line(error: object) -> str:
+    return " ".join(str(error).split())
+
+
+def check_fmu(path: str | Path) -> None:
+    """Refuse, with an FMUError naming the file and the reason, an FMU the ``fmu`` solver cannot use.
+
+    Cheap (nothing is extracted, compiled or instantiated): the file must be a
+    zip archive whose members all pass their CRC check, with a
+    modelDescription.xml of FMI 2.0 that fmpy reads and validates, a
+    CoSimulation element, a binary for this platform and the Real inputs
+    INPUT_NAMES and outputs OUTPUT_NAMES. What only loading can show (a
+    binary that does not load, an instantiate that fails) FMUSolver reports.
+    """
+    _checked_description(Path(path))
+
+
+def _checked_description(path: Path) -> ModelDescription:
+    """The model description of the FMU at path, after the checks of check_fmu."""
+    if not path.exists():
+        raise FMUError(f"FMU {path}: no such file")
+    if not path.is_file():
+        raise FMUError(f"FMU {path}: is not a file")
+    try:
+        with path.open("rb") as file:
+            magic = file.read(4)
+    except OSError as err:
+        raise FMUError(f"FMU {path}: cannot be read: {err.strerror}") from err
+    if magic not in (b"PK\x03\x04", b"PK\x05\x06"):
+        raise FMUError(f"FMU {path}: is not a zip archive (an FMU is a zip file)")
+    try:
+        with zipfile.ZipFile(path) as archive:
+            return _checked_archive(path, archive)
+    except _ZIP_ERRORS as err:
+        raise FMUError(f"FMU {path}: is a damaged zip archive ({_one_line(err)})") from err
+
+
+def _checked_archive(path: Path, archive: zipfile.ZipFile) -> ModelDescription:
+    bad = archive.testzip()
+    if bad is not None:
+        raise FMUError(f"FMU {path}: is a damaged zip archive (member {bad} fails its CRC check)")
+    names = set(archive.namelist())
+    if MODEL_DESCRIPTION not in names:
+        raise FMUError(f"FMU {path}: has no {MODEL_DESCRIPTION}")
+    try:
+        version = ET.fromstring(archive.read(MODEL_DESCRIPTION)).get("fmiVersion")
+    except ET.ParseError as err:
+        raise FMUError(f"FMU {path}: {MODEL_DESCRIPTION} is not well-formed XML ({err})") from err
+    if version != "2.0":
+        raise FMUError(f"FMU {path}: is FMI {version}, an FMI 2.0 FMU is needed")
+    try:
+        description = read_model_description(str(path))
+    except ValidationError as err:
+        more = f" (and {len(err.problems) - 1} more)" if len(err.problems) > 1 else ""
+        raise FMUError(f"FMU {path}: {MODEL_DESCRIPTION} is not valid FMI 2.0: {_one_line(err.problems[0])}{more}") from err
+    except Exception as err:  # fmpy's reader raises what its parsing meets
+        raise FMUError(f"FMU {path}: {MODEL_DESCRIPTION} cannot be read: {_one_line(err)}") from err
+    if description.coSimulation is None:
+        raise FMUError(f"FMU {path}: is not a co-simulation FMU (model exchange only)")
+    library = f"binaries/{platform}/{description.coSimulation.modelIdentifier}{sharedLibraryExtension}"
+    if library not in names:
+        found = ", ".join(supported_platforms(str(path))) or "none"
+        raise FMUError(f"FMU {path}: has no binary for this platform ({library}); platforms in it: {found}")
+    _check_variables(path, {v.name: v for v in description.modelVariables})
+    return description
+
+
+def _check_variables(path: Path, variables: Mapping[str, ModelVariable]) -> None:
+    needed = [(n, "input") for n in INPUT_NAMES] + [(n, "output") for n in OUTPUT_NAMES]
+    missing = [
+        f"{name} ({causality})"
+        for name, causality in needed
+        if name not in variables or variables[name].causality != causality or variables[name].type != "Real"
+    ]
+    if missing:
+        raise FMUError(f"FMU {path}: lacks the Real variable(s) {', '.join(missing)}")
 
 
 def _collecting_callbacks(messages: deque[str]) -> fmi2CallbackFunctions:
@@ -83,13 +171,34 @@ class FMUCheckpoint:
         return pool.live[self.key]
 
 
-def _close(fmu: FMU2Slave, pool: _StatePool, unzip_dir: str) -> None:
-    pool.close()
-    try:
-        fmu.terminate()
-    finally:
-        fmu.freeInstance()
-        shutil.rmtree(unzip_dir, ignore_errors=True)
+class _Held:
+    """What an FMUSolver holds outside Python: the extracted folder, the FMU's library, instance and states.
+
+    close releases what there is, in order, and removes the folder whatever fails.
+    """
+
+    def __init__(self, unzip_dir: str) -> None:
+        self.unzip_dir = unzip_dir
+        self.fmu: FMU2Slave | None = None
+        self.pool: _StatePool | None = None
+        self.initialised = False
+
+    def close(self) -> None:
+        try:
+            if self.pool is not None:
+                self.pool.close()
+            fmu = self.fmu
+            if fmu is not None:
+                try:
+                    if self.initialised:
+                        fmu.terminate()
+                finally:
+                    if fmu.component is not None:
+                        fmu.freeInstance()  # and the library
+                    else:
+                        fmu.freeLibrary()
+        finally:
+            shutil.rmtree(self.unzip_dir, ignore_errors=True)
 
 
 class FMUSolver(PointKinematics):
@@ -106,6 +215,11 @@ class FMUSolver(PointKinematics):
     to the FMU's Real parameters of the same names (an FMU exported by
     bodies.fmu_export has them all); names the FMU lacks keep its start values.
     parameters: further Real parameters by name (e.g. dt_internal), each must exist.
+
+    The FMU is refused as check_fmu refuses it, then extracted into a
+    temporary folder that close, garbage collection or interpreter exit
+    removes, as does any failure to load, instantiate or initialise (each an
+    FMUError). A binary that crashes the process cannot be caught here.
     """
 
     def __init__(
@@ -119,60 +233,56 @@ class FMUSolver(PointKinematics):
     ) -> None:
         self.spec = spec
         self.path = Path(path)
-        description = self._read_description()
+        description = _checked_description(self.path)
         variables = {v.name: v for v in description.modelVariables}
-        self._check_variables(variables)
         self._has_acceleration = all(
             n in variables and variables[n].causality == "output" for n in ACCELERATION_NAMES
         )
         self.can_rollback = bool(description.coSimulation.canGetAndSetFMUstate)
         values = self._parameter_values(spec, variables, apply_spec, parameters or {})
-        unzip_dir = extract(str(self.path))
         self._messages: deque[str] = deque(maxlen=4)
+        held = _Held(tempfile.mkdtemp(prefix="oceansph_fmu_"))
+        self._closer = weakref.finalize(self, held.close)  # also at interpreter exit
         try:
-            fmu = FMU2Slave(
+            self._fmu = self._load(held, description, instance_name)
+            self._pool = held.pool = _StatePool(self._fmu)
+            outputs = OUTPUT_NAMES + (ACCELERATION_NAMES if self._has_acceleration else ())
+            self._vr_in = (ctypes.c_uint * 3)(*(variables[n].valueReference for n in INPUT_NAMES))
+            self._vr_out = (ctypes.c_uint * len(outputs))(*(variables[n].valueReference for n in outputs))
+            self._in = (ctypes.c_double * 3)()
+            self._out = (ctypes.c_double * len(outputs))()
+            self._call("initialise", self._initialise, values)
+            held.initialised = True
+            self._state = self._read_state(0.0, None)
+        except BaseException:
+            self._closer()
+            raise
+
+    def _load(self, held: _Held, description: ModelDescription, instance_name: str) -> FMU2Slave:
+        """Extract into held's folder, load the binary and instantiate; FMUError naming the step that failed."""
+        folder = held.unzip_dir
+        try:
+            extract(str(self.path), folder)
+        except Exception as err:  # fmpy refuses unsafe member names with a bare Exception
+            raise FMUError(f"FMU {self.path}: cannot be extracted: {_one_line(err)}") from err
+        cwd = os.getcwd()
+        try:
+            held.fmu = FMU2Slave(
                 guid=description.guid,
-                unzipDirectory=unzip_dir,
+                unzipDirectory=folder,
                 modelIdentifier=description.coSimulation.modelIdentifier,
                 instanceName=instance_name,
             )
-            fmu.instantiate(callbacks=_collecting_callbacks(self._messages))
-        except Exception as err:
-            shutil.rmtree(unzip_dir, ignore_errors=True)
-            raise FMUError(f"FMU {self.path}: failed to load: {err}{self._said()}") from err
-        self._fmu = fmu
-        self._pool = _StatePool(fmu)
-        self._closer = weakref.finalize(self, _close, fmu, self._pool, unzip_dir)
-        outputs = OUTPUT_NAMES + (ACCELERATION_NAMES if self._has_acceleration else ())
-        self._vr_in = (ctypes.c_uint * 3)(*(variables[n].valueReference for n in INPUT_NAMES))
-        self._vr_out = (ctypes.c_uint * len(outputs))(*(variables[n].valueReference for n in outputs))
-        self._in = (ctypes.c_double * 3)()
-        self._out = (ctypes.c_double * len(outputs))()
-        self._call("initialise", self._initialise, values)
-        self._state = self._read_state(0.0, None)
-
-    def _read_description(self) -> ModelDescription:
-        if not self.path.is_file():
-            raise FMUError(f"FMU {self.path}: no such file")
+        except Exception as err:  # ctypes' OSError, or AttributeError for a missing fmi2 function
+            reason = _one_line(err).replace(os.path.abspath(folder) + os.sep, "")
+            raise FMUError(f"FMU {self.path}: its binary does not load: {reason}") from err
+        finally:
+            os.chdir(cwd)  # fmpy stays in the binary's folder when loading fails
         try:
-            description = read_model_description(str(self.path))
+            held.fmu.instantiate(callbacks=_collecting_callbacks(self._messages))
         except Exception as err:
-            raise FMUError(f"FMU {self.path}: failed to load: {err}") from err
-        if description.fmiVersion != "2.0":
-            raise FMUError(f"FMU {self.path}: is FMI {description.fmiVersion}, an FMI 2.0 FMU is needed")
-        if description.coSimulation is None:
-            raise FMUError(f"FMU {self.path}: is not a co-simulation FMU (model exchange only)")
-        return description
-
-    def _check_variables(self, variables: Mapping[str, ModelVariable]) -> None:
-        needed = [(n, "input") for n in INPUT_NAMES] + [(n, "output") for n in OUTPUT_NAMES]
-        missing = [
-            f"{name} ({causality})"
-            for name, causality in needed
-            if name not in variables or variables[name].causality != causality or variables[name].type != "Real"
-        ]
-        if missing:
-            raise FMUError(f"FMU {self.path}: lacks the Real variable(s) {', '.join(missing)}")
+            raise FMUError(f"FMU {self.path}: fmi2Instantiate failed: {_one_line(err)}{self._said()}") from err
+        return held.fmu
 
     def _parameter_values(
         self, spec: BodySpec, variables: Mapping[str, ModelVariable], apply_spec: bool, extra: Mapping[str, float]
@@ -266,7 +376,7 @@ class FMUSolver(PointKinematics):
         self._state = checkpoint.state
 
     def close(self) -> None:
-        """Free the FMU instance and its checkpoints (also done when the solver is collected)."""
+        """Free the FMU instance, its library and checkpoints and remove its folder (also done when collected)."""
         self._closer()
 
     def __enter__(self) -> FMUSolver:

@@ -103,7 +103,13 @@ class Params(FloatingBoxTankParams):
             except ValueError as err:
                 raise ParameterError(f"body_solver: {err}") from None
         require(self.fmu_path is None or name == "fmu", "fmu_path", f"is for body_solver=fmu, not {name!r}")
-        require(self.fmu_path is None or Path(self.fmu_path).is_file(), "fmu_path", f"no file {self.fmu_path!r}")
+        if self.fmu_path is not None:
+            from bodies.fmu_solver import FMUError, check_fmu  # fmpy, only where an FMU is given
+
+            try:
+                check_fmu(self.fmu_path)
+            except FMUError as err:
+                raise ParameterError(f"fmu_path: {err}") from None
         require(self.coupling in ("explicit", "implicit"), "coupling",
                 f"must be 'explicit' or 'implicit', got {self.coupling!r}")
         require(self.coupling_tol > 0, "coupling_tol", f"must be positive, got {self.coupling_tol}")

@@ -225,11 +225,11 @@ def test_fmu_that_fails_to_load(box_fmu: Path, tmp_path: Path) -> None:
         for item in src.infolist():
             if not item.filename.startswith("binaries/"):
                 dst.writestr(item, src.read(item))
-    with pytest.raises(FMUError, match="failed to load"):
+    with pytest.raises(FMUError, match="has no binary for this platform"):
         make_solver("fmu", box_spec(), path=no_binary)
     garbage = tmp_path / "garbage.fmu"
     garbage.write_bytes(b"not a zip file")
-    with pytest.raises(FMUError, match="failed to load"):
+    with pytest.raises(FMUError, match="is not a zip archive"):
         make_solver("fmu", box_spec(), path=garbage)
     with pytest.raises(FMUError, match="no such file"):
         make_solver("fmu", box_spec(), path=tmp_path / "absent.fmu")

@@ -2,6 +2,8 @@
 build and step with nothing else changed; bad parameters are refused by name before
 anything is built; a partial run's folder can be reported again."""
 import json
+import re
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -68,6 +70,19 @@ def test_floating_box_refuses_by_name(values, field, tmp_path):
     with pytest.raises(ParameterError, match=field):
         run_study("floating_box", {"dx": 0.02} | values, tmp_path, progress=False)
     assert not (tmp_path / "run.h5").exists() and not (tmp_path / "box.fmu").exists()
+
+
+def test_corrupt_fmu_path_is_refused_by_name_before_the_build(box_fmu, tmp_path):
+    garbage = tmp_path / "garbage.fmu"
+    garbage.write_text("not an FMU")
+    truncated = tmp_path / "truncated.fmu"
+    data = Path(box_fmu).read_bytes()
+    truncated.write_bytes(data[: len(data) // 2])
+    for path, reason in ((garbage, "is not a zip archive"), (truncated, "is a damaged zip archive")):
+        with pytest.raises(ParameterError, match=f"^fmu_path: FMU {re.escape(str(path))}: {re.escape(reason)}"):
+            run_study("floating_box", {"dx": 0.02, "body_solver": "fmu", "fmu_path": str(path)}, tmp_path / "run",
+                      progress=False)
+    assert not (tmp_path / "run").exists()
 
 
 @pytest.mark.parametrize("values,field", [
