@@ -40,35 +40,72 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                      help="model identifier, the shared library's name (default oceansph_body)")
 
 
+OPTIONS: dict[str, tuple[str, bool]] = {
+    "mass": ("--mass", False), "inertia": ("--inertia", False), "box": ("--box", False),
+    "length": ("--box", True), "height": ("--box", True), "density": ("--box", True),
+    "centre_of_mass": ("--com", True), "theta": ("--theta", False), "dofs": ("--dofs", False),
+    "gravity": ("--gravity", False), "Spring": ("--spring", True), "Damper": ("--damper", True),
+    "dt_internal": ("--dt-internal", False), "model_identifier": ("--model-identifier", False),
+    "path": ("--out", False),
+}
+"""The field or argument a ValueError of BodySpec, its parts or export_fmu names (its message
+"field: reason"): the option that sets it, and whether the message keeps the field's name."""
+
+
+def option_message(err: ValueError) -> str:
+    """'--option: reason' for a ValueError 'field: reason' of BodySpec, its parts or export_fmu."""
+    field, _, reason = str(err).partition(": ")
+    option, keep_field = OPTIONS[field.split("[")[0].split(".")[0]]
+    return f"{option}: {field}: {reason}" if keep_field else f"{option}: {reason}"
+
+
 def spec_from_args(args: argparse.Namespace) -> BodySpec:
-    """The BodySpec the options describe; ValueError naming the option that is wrong."""
+    """The BodySpec the options describe; ValueError '--option: reason' naming the option that is wrong."""
     given = [args.mass is not None, args.inertia is not None]
     if args.box is not None and any(given):
         raise ValueError("--box: gives mass and inertia, so do not also give --mass or --inertia")
     if args.box is None and not all(given):
-        raise ValueError("--mass and --inertia (or --box L H RHO) are needed")
-    springs = tuple(Spring(anchor=(ax, az), stiffness=k, attachment=(bx, bz), rest_length=l0)
-                    for ax, az, bx, bz, k, l0 in args.spring)
-    common = dict(centre_of_mass=tuple(args.com), theta=args.theta, dofs=args.dofs, gravity=args.gravity,
-                  springs=springs, damper=Damper(*args.damper) if args.damper is not None else None)
-    if args.box is not None:
-        length, height, density = args.box
-        return BodySpec.box(length, height, density, **common)
-    return BodySpec(mass=args.mass, inertia=args.inertia, **common)  # type: ignore[arg-type]
+        missing = "--inertia" if given[0] else "--mass"
+        raise ValueError(f"{missing}: is needed: give --mass and --inertia, or --box L H RHO")
+    try:
+        springs = tuple(Spring(anchor=(ax, az), stiffness=k, attachment=(bx, bz), rest_length=l0)
+                        for ax, az, bx, bz, k, l0 in args.spring)
+        common = dict(centre_of_mass=tuple(args.com), theta=args.theta, dofs=args.dofs, gravity=args.gravity,
+                      springs=springs, damper=Damper(*args.damper) if args.damper is not None else None)
+        if args.box is not None:
+            length, height, density = args.box
+            return BodySpec.box(length, height, density, **common)
+        return BodySpec(mass=args.mass, inertia=args.inertia, **common)  # type: ignore[arg-type]
+    except ValueError as err:
+        raise ValueError(option_message(err)) from None
+
+
+def _refuse(message: str) -> int:
+    print(f"error: {message}", file=sys.stderr)
+    return 2
 
 
 def run(args: argparse.Namespace) -> int:
-    """Export the FMU and validate it with fmpy; 0 on success, 1 if validation finds problems, 2 on error."""
+    """Export the FMU and validate it with fmpy.
+
+    0 on success, 1 if fmpy's validation finds problems, 2 on a bad option
+    (one line 'error: --option: reason' on stderr, refused before any CasADi
+    work) or a failed build; a refused or failed export leaves nothing behind.
+    """
+    try:
+        spec = spec_from_args(args)
+    except ValueError as err:
+        return _refuse(str(err))
     from fmpy.validation import validate_fmu
 
     from bodies.fmu_export import FMUExportError, export_fmu
 
     try:
-        spec = spec_from_args(args)
         path = export_fmu(spec, args.out, dt_internal=args.dt_internal, model_identifier=args.model_identifier)
-    except (ValueError, FMUExportError) as err:
-        print(f"export-fmu: {err}", file=sys.stderr)
-        return 2
+    except ValueError as err:
+        return _refuse(option_message(err))
+    except FMUExportError as err:
+        return _refuse(str(err))
     problems = validate_fmu(str(path))
     for problem in problems:
         print(f"export-fmu: fmpy validate: {problem}", file=sys.stderr)

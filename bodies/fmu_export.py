@@ -72,7 +72,7 @@ VR_INPUT, VR_STATE, VR_DT_INTERNAL, VR_PARAM = 0, 3, 12, 100  # as in bodies/fmi
 
 
 class FMUExportError(RuntimeError):
-    """The FMU could not be built (no compiler, compilation failed, bad argument)."""
+    """The FMU could not be built or written (no compiler, compilation failed, an unwritable path)."""
 
 
 def _admissible(c: Coefficients) -> ca.SX:
@@ -199,19 +199,30 @@ def export_fmu(
 ) -> Path:
     """Write spec as an FMI 2.0 co-simulation FMU at path and return the path.
 
-    dt_internal: the largest internal step in s (None: one internal step per
-    communication step, the same trajectory as the ``rigid`` solver);
+    path: the .fmu to write, in a folder that exists (a file there is
+    replaced; nothing is left at path, nor a partial file, when the export
+    fails); dt_internal: the largest internal step in s (None: one internal
+    step per communication step, the same trajectory as the ``rigid`` solver);
     model_identifier: a C identifier, the name of the shared library;
-    compiler: the C compiler (default gcc, else cc). Raises FMUExportError.
+    compiler: the C compiler (default gcc, else cc). Raises ValueError
+    "argument: reason" for a bad argument (before any code is generated) and
+    FMUExportError when the FMU cannot be built or written.
     """
     if not isinstance(spec, BodySpec):
         raise TypeError(f"spec: expected a BodySpec, got {type(spec).__name__}")
     if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", model_identifier):
         raise ValueError(f"model_identifier: must be a C identifier, got {model_identifier!r}")
     if dt_internal is not None and not (dt_internal > 0.0 and math.isfinite(dt_internal)):
-        raise ValueError(f"dt_internal: must be positive and finite or None, got {dt_internal}")
-    cc = _find_compiler(compiler)
+        raise ValueError(
+            f"dt_internal: must be positive and finite, got {dt_internal} "
+            "(leave it out for one internal step per communication step)"
+        )
     target = Path(path)
+    if target.is_dir():
+        raise ValueError(f"path: {target} is a directory; give the path of the .fmu file to write")
+    if not target.parent.is_dir():
+        raise ValueError(f"path: the folder {target.parent} does not exist")
+    cc = _find_compiler(compiler)
     guid = "{" + str(uuid.uuid4()) + "}"
     with tempfile.TemporaryDirectory(prefix="oceansph_fmu_") as tmp:
         root = Path(tmp)
@@ -240,10 +251,16 @@ def export_fmu(
         (root / "modelDescription.xml").write_bytes(
             model_description(spec, model_identifier, guid, dt_internal or 0.0, c_files)
         )
-        target.parent.mkdir(parents=True, exist_ok=True)
         partial = target.with_name(target.name + ".part")
-        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as archive:
-            for file in sorted(p for p in root.rglob("*") if p.is_file()):
-                archive.write(file, file.relative_to(root).as_posix())
-        partial.replace(target)
+        try:
+            with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as archive:
+                for file in sorted(p for p in root.rglob("*") if p.is_file()):
+                    archive.write(file, file.relative_to(root).as_posix())
+            partial.replace(target)
+        except BaseException as err:
+            if partial.is_file():
+                partial.unlink()
+            if isinstance(err, OSError):
+                raise FMUExportError(f"cannot write {target}: {err.strerror or err}") from err
+            raise
     return target

@@ -141,8 +141,8 @@ class BodySpec:
     initial (x, z) in m; theta: initial pitch in rad; velocity: initial
     (vx, vz, omega) in m/s, m/s, rad/s (zero on locked DOFs); dofs: the free
     degrees of freedom (see parse_dofs), locked ones keep their initial value;
-    gravity: m/s2 along -z; springs and damper: restoring elements, absent
-    unless given.
+    gravity: m/s2 along -z, non-negative (zero: weightless); springs and
+    damper: restoring elements, absent unless given.
     """
 
     mass: float
@@ -163,7 +163,7 @@ class BodySpec:
         set_(self, "theta", _finite("theta", self.theta))
         set_(self, "velocity", _vector("velocity", self.velocity, 3))
         set_(self, "dofs", parse_dofs(self.dofs))
-        set_(self, "gravity", _finite("gravity", self.gravity))
+        set_(self, "gravity", _nonnegative("gravity", self.gravity))
         springs = tuple(self.springs)
         for i, spring in enumerate(springs):
             if not isinstance(spring, Spring):
@@ -180,12 +180,19 @@ class BodySpec:
         """A rectangular box: mass = density*length*height, inertia = mass*(length^2+height^2)/12.
 
         length, height in m; density in kg/m3; other fields as for BodySpec.
+        ValueError "box: ..." where mass or inertia overflows or underflows.
         """
         length = _positive("length", length)
         height = _positive("height", height)
         density = _positive("density", density)
         mass = density * length * height
-        return cls(mass=mass, inertia=mass * (length**2 + height**2) / 12.0, **kwargs)  # type: ignore[arg-type]
+        inertia = mass * (length * length + height * height) / 12.0
+        if not (0.0 < mass < math.inf and 0.0 < inertia < math.inf):
+            raise ValueError(
+                f"box: {length:g} x {height:g} m of {density:g} kg/m3 gives mass {mass:g} kg/m and inertia "
+                f"{inertia:g} kg m2/m, out of floating-point range"
+            )
+        return cls(mass=mass, inertia=inertia, **kwargs)  # type: ignore[arg-type]
 
     @property
     def free(self) -> tuple[bool, bool, bool]:

@@ -194,6 +194,23 @@ def test_export_rejects_bad_arguments(tmp_path: Path) -> None:
         export_fmu(box_spec(), tmp_path / "a.fmu", model_identifier="not an identifier")
     with pytest.raises(FMUExportError, match="no C compiler"):
         export_fmu(box_spec(), tmp_path / "a.fmu", compiler="no-such-compiler-here")
+    with pytest.raises(ValueError, match="path: .* is a directory"):
+        export_fmu(box_spec(), tmp_path)
+    with pytest.raises(ValueError, match="path: the folder .*absent does not exist"):
+        export_fmu(box_spec(), tmp_path / "absent" / "a.fmu")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_export_that_cannot_write_leaves_no_partial_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from bodies.fmu_export import FMUExportError, export_fmu
+
+    def disk_full(*args: object, **kwargs: object) -> None:
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(zipfile.ZipFile, "write", disk_full)
+    with pytest.raises(FMUExportError, match=f"cannot write {re.escape(str(tmp_path / 'a.fmu'))}: No space left"):
+        export_fmu(box_spec(), tmp_path / "a.fmu")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
 
 
 def test_missing_variable_is_named(box_fmu: Path, tmp_path: Path) -> None:

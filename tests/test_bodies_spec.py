@@ -25,6 +25,7 @@ from bodies.spec import parse_dofs
         ({"theta": math.inf}, "theta: must be finite"),
         ({"velocity": (1.0, 0.0)}, "velocity: expected 3 numbers, got 2"),
         ({"gravity": math.nan}, "gravity: must be finite"),
+        ({"gravity": -9.81}, "gravity: must be non-negative, got -9.81"),
         ({"dofs": "roll"}, r"dofs: unknown degree\(s\) of freedom \['roll'\]"),
         ({"dofs": ("surge", "yaw")}, r"dofs: unknown degree\(s\) of freedom \['yaw'\]"),
         ({"dofs": "heave", "velocity": (0.5, 0.0, 0.0)}, r"velocity: must be zero on locked .*\['surge'\]"),
@@ -47,6 +48,10 @@ def test_bad_fields_are_named(fields: dict, message: str) -> None:
         (lambda: Damper(heave=-1.0), "Damper.heave: must be non-negative"),
         (lambda: Damper(pitch=math.nan), "Damper.pitch: must be finite"),
         (lambda: BodySpec.box(0.3, -0.2, 500.0), "height: must be positive"),
+        (lambda: BodySpec.box(1e300, 0.2, 500.0), r"box: 1e\+300 x 0.2 m of 500 kg/m3 gives mass 1e\+302 kg/m "
+                                                  r"and inertia inf kg m2/m, out of floating-point range"),
+        (lambda: BodySpec.box(1e5, 0.2, 1e300), r"box: .* gives mass 2e\+304 kg/m and inertia inf kg m2/m"),
+        (lambda: BodySpec.box(1e-200, 1e-200, 500.0), "box: .* gives mass 0 kg/m and inertia 0 kg m2/m"),
     ],
 )
 def test_bad_parts_are_named(make, message: str) -> None:  # type: ignore[no-untyped-def]
