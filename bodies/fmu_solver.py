@@ -87,6 +87,9 @@ def _checked_archive(path: Path, archive: zipfile.ZipFile) -> ModelDescription:
     if bad is not None:
         raise FMUError(f"FMU {path}: is a damaged zip archive (member {bad} fails its CRC check)")
     names = set(archive.namelist())
+    unsafe = sorted(n for n in names if "\\" in n or ":" in n or n.startswith("/") or ".." in n.split("/"))
+    if unsafe:
+        raise FMUError(f"FMU {path}: has a member whose name is unsafe to extract ({unsafe[0]!r})")
     if MODEL_DESCRIPTION not in names:
         raise FMUError(f"FMU {path}: has no {MODEL_DESCRIPTION}")
     try:
@@ -99,8 +102,9 @@ def _checked_archive(path: Path, archive: zipfile.ZipFile) -> ModelDescription:
         description = read_model_description(str(path))
     except ValidationError as err:
         more = f" (and {len(err.problems) - 1} more)" if len(err.problems) > 1 else ""
-        raise FMUError(f"FMU {path}: {MODEL_DESCRIPTION} is not valid FMI 2.0: {_one_line(err.problems[0])}{more}") from err
-    except Exception as err:  # fmpy's reader raises what its parsing meets
+        reason = f"{MODEL_DESCRIPTION} is not valid FMI 2.0: {_one_line(err.problems[0])}{more}"
+        raise FMUError(f"FMU {path}: {reason}") from err
+    except Exception as err:  # fmpy's reader raises what its parsing meets, e.g. IndexError for a bad index
         raise FMUError(f"FMU {path}: {MODEL_DESCRIPTION} cannot be read: {_one_line(err)}") from err
     if description.coSimulation is None:
         raise FMUError(f"FMU {path}: is not a co-simulation FMU (model exchange only)")
@@ -263,8 +267,8 @@ class FMUSolver(PointKinematics):
         folder = held.unzip_dir
         try:
             extract(str(self.path), folder)
-        except Exception as err:  # fmpy refuses unsafe member names with a bare Exception
-            raise FMUError(f"FMU {self.path}: cannot be extracted: {_one_line(err)}") from err
+        except OSError as err:
+            raise FMUError(f"FMU {self.path}: cannot be extracted: {err.strerror or err}") from err
         cwd = os.getcwd()
         try:
             held.fmu = FMU2Slave(

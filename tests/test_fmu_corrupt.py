@@ -150,6 +150,14 @@ def corrupt(kind: str, good: Path, folder: Path) -> Path:
         flipped(repacked(good, target, lambda n, d: (n, d), zipfile.ZIP_STORED), LIBRARY)
     elif kind == "flipped byte, deflated":
         flipped(repacked(good, target, lambda n, d: (n, d)), LIBRARY)
+    elif kind == "member outside the folder":
+        repacked(good, target, replacing("modelDescription.xml", good_member(good, "modelDescription.xml"),
+                                         "../modelDescription.xml"))
+    elif kind == "member with a backslash":
+        repacked(good, target, replacing(LIBRARY, good_member(good, LIBRARY), LIBRARY.replace("/", "\\")))
+    elif kind == "bad ModelStructure index":
+        repacked(good, target, with_description(
+            lambda root: root.find("ModelStructure/Outputs/Unknown").set("index", "999")))
     elif kind == "no modelDescription.xml":
         repacked(good, target, replacing("modelDescription.xml", None))
     elif kind == "modelDescription.xml not XML":
@@ -163,7 +171,7 @@ def corrupt(kind: str, good: Path, folder: Path) -> Path:
     elif kind == "no binaries":
         repacked(good, target, lambda n, d: None if n.startswith("binaries/") else (n, d))
     elif kind == "other platform only":
-        repacked(good, target, replacing(LIBRARY, good_library(good), "binaries/win64/oceansph_body.dll"))
+        repacked(good, target, replacing(LIBRARY, good_member(good, LIBRARY), "binaries/win64/oceansph_body.dll"))
     elif kind == "no input My":
         repacked(good, target, renaming_variable("My", "moment"))
     elif kind == "no output omega":
@@ -181,9 +189,9 @@ def corrupt(kind: str, good: Path, folder: Path) -> Path:
     return target
 
 
-def good_library(fmu: Path) -> bytes:
+def good_member(fmu: Path, name: str) -> bytes:
     with zipfile.ZipFile(fmu) as archive:
-        return archive.read(LIBRARY)
+        return archive.read(name)
 
 
 REFUSED_BY_CHECK = [
@@ -192,12 +200,15 @@ REFUSED_BY_CHECK = [
     ("truncated zip", "is a damaged zip archive (File is not a zip file)"),
     ("flipped byte, stored", f"is a damaged zip archive (member {LIBRARY} fails its CRC check)"),
     ("flipped byte, deflated", "is a damaged zip archive ("),
+    ("member outside the folder", "has a member whose name is unsafe to extract ('../modelDescription.xml')"),
+    ("member with a backslash", "has a member whose name is unsafe to extract ('binaries\\\\linux64"),
     ("no modelDescription.xml", "has no modelDescription.xml"),
     ("modelDescription.xml not XML", "modelDescription.xml is not well-formed XML"),
     ("FMI 1.0", "is FMI 1.0, an FMI 2.0 FMU is needed"),
     ("FMI 3.0", "is FMI 3.0, an FMI 2.0 FMU is needed"),
     ("schema-invalid", "modelDescription.xml is not valid FMI 2.0: ERROR (line 2, column 0): Element "
                        "'fmiModelDescription': The attribute 'guid' is required but missing."),
+    ("bad ModelStructure index", "modelDescription.xml cannot be read: list index out of range"),
     ("model exchange only", "is not a co-simulation FMU (model exchange only)"),
     ("no binaries", f"has no binary for this platform ({LIBRARY}); platforms in it: c-code"),
     ("other platform only", f"has no binary for this platform ({LIBRARY}); platforms in it: c-code, win64"),
@@ -265,7 +276,21 @@ def test_good_fmu_passes_and_its_folder_goes_at_close_and_collection(good_fmu: P
 def test_folder_goes_at_interpreter_exit(good_fmu: Path, temp_root: Path) -> None:
     """The solver is left open and referenced until the interpreter ends: weakref.finalize removes the folder."""
     script = ("import os, sys; from bodies import BodySpec, make_solver; "
-              "solver = make_solver('fmu', BodySpec.box(0.3, 0.2, 500.0, centre_of_mass=(1.0, 0.5)), path=sys.argv[1]); "
+              "spec = BodySpec.box(0.3, 0.2, 500.0, centre_of_mass=(1.0, 0.5)); "
+              "solver = make_solver('fmu', spec, path=sys.argv[1]); "
               "solver.advance(0.01, (0.0, 0.0), 0.0); assert len(os.listdir(sys.argv[2])) == 1")
     env = {**os.environ, "TMPDIR": str(temp_root)}
     subprocess.run([sys.executable, "-c", script, str(good_fmu), str(temp_root)], check=True, env=env)
+
+
+def test_extraction_that_fails_leaves_nothing(good_fmu: Path, temp_root: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import bodies.fmu_solver
+
+    def disk_full(filename: str, unzipdir: str) -> None:
+        (Path(unzipdir) / "modelDescription.xml").write_text("half")
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(bodies.fmu_solver, "extract", disk_full)
+    with pytest.raises(FMUError) as error:
+        make_solver("fmu", SPEC, path=good_fmu)
+    assert_refused(error, good_fmu, "cannot be extracted: No space left on device")
