@@ -194,6 +194,23 @@ def test_export_rejects_bad_arguments(tmp_path: Path) -> None:
         export_fmu(box_spec(), tmp_path / "a.fmu", model_identifier="not an identifier")
     with pytest.raises(FMUExportError, match="no C compiler"):
         export_fmu(box_spec(), tmp_path / "a.fmu", compiler="no-such-compiler-here")
+    with pytest.raises(ValueError, match="path: .* is a directory"):
+        export_fmu(box_spec(), tmp_path)
+    with pytest.raises(ValueError, match="path: the folder .*absent does not exist"):
+        export_fmu(box_spec(), tmp_path / "absent" / "a.fmu")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_export_that_cannot_write_leaves_no_partial_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from bodies.fmu_export import FMUExportError, export_fmu
+
+    def disk_full(*args: object, **kwargs: object) -> None:
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(zipfile.ZipFile, "write", disk_full)
+    with pytest.raises(FMUExportError, match=f"cannot write {re.escape(str(tmp_path / 'a.fmu'))}: No space left"):
+        export_fmu(box_spec(), tmp_path / "a.fmu")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
 
 
 def test_missing_variable_is_named(box_fmu: Path, tmp_path: Path) -> None:
@@ -225,11 +242,11 @@ def test_fmu_that_fails_to_load(box_fmu: Path, tmp_path: Path) -> None:
         for item in src.infolist():
             if not item.filename.startswith("binaries/"):
                 dst.writestr(item, src.read(item))
-    with pytest.raises(FMUError, match="failed to load"):
+    with pytest.raises(FMUError, match="has no binary for this platform"):
         make_solver("fmu", box_spec(), path=no_binary)
     garbage = tmp_path / "garbage.fmu"
     garbage.write_bytes(b"not a zip file")
-    with pytest.raises(FMUError, match="failed to load"):
+    with pytest.raises(FMUError, match="is not a zip archive"):
         make_solver("fmu", box_spec(), path=garbage)
     with pytest.raises(FMUError, match="no such file"):
         make_solver("fmu", box_spec(), path=tmp_path / "absent.fmu")
