@@ -13,10 +13,10 @@ import numpy as np
 
 from fluid import FluidSolver, SimulationError
 
-from .output import CouplingLog, RunWriter
+from .output import CouplingLog, RunWriter, column_units
 from .participants import BodyParticipant, FluidParticipant, StructureParticipant
 from .progress import Progress
-from .schedule import Schedule
+from .schedule import Schedule, aligned_step, reached
 from .schemes import CouplingScheme, make_scheme
 
 
@@ -29,7 +29,9 @@ class Scene:
     group needs one.  coupling: the scheme, "explicit" (default) or "implicit", or a
     scheme object; coupling_options: its keyword options (e.g. tol, max_iterations for
     "implicit"); coupling_schedule: when coupling.csv gets a row (default every step;
-    None: no log)."""
+    None: no log).  align_to_outputs: shorten the step that would pass an output time (the
+    snapshot_times, and the times of time-based schedules) so that it lands on it
+    (coupling.schedule.aligned_step)."""
 
     name: str
     solver: FluidSolver
@@ -45,6 +47,7 @@ class Scene:
     coupling: str | CouplingScheme = "explicit"
     coupling_options: dict = field(default_factory=dict)
     coupling_schedule: Schedule | None = field(default_factory=lambda: Schedule(steps=1))
+    align_to_outputs: bool = True
 
     def __post_init__(self) -> None:
         if not self.t_end > 0:
@@ -97,6 +100,10 @@ class BodySeries:
     def names(self) -> tuple[str, ...]:
         return tuple(f"{self.name}_{f}" for f in ("x", "z", "theta", "vx", "vz", "omega"))
 
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("m", "m", "rad", "m/s", "m/s", "rad/s")
+
     def sample(self, solver) -> tuple[float, ...]:
         s = self.body.state
         return (s.x, s.z, s.theta, s.vx, s.vz, s.omega)
@@ -134,10 +141,11 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
     log = None
     try:
         with RunWriter(folder, scene.params | {"coupling": getattr(scheme, "name", str(scene.coupling))},
-                       names) as out:
+                       names, column_units(probes)) as out:
             if scene.coupling_schedule is not None and scene.participants:
                 log = CouplingLog(folder, labels, {g: p.takes_loads for g, p in scene.participants.items()})
             _sample(probes, solver, out)
+            scene.probe_schedule.due(0, 0.0)  # the sample at t = 0 is the schedule's first
             if scene.snapshot_schedule is not None and scene.snapshot_schedule.due(0, 0.0):
                 out.snapshot(0.0, [solver.fluid, solver.solid])
             dt = scene.dt
@@ -146,6 +154,8 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
                 while solver.t < scene.t_end - 1e-12:
                     step_dt = dt if dt is not None else solver.opt.max_stable_dt(solver.u_max, scene.cfl)
                     step_dt = min(step_dt, scene.t_end - solver.t)
+                    if scene.align_to_outputs:
+                        step_dt = aligned_step(solver.t, step_dt, _output_times(scene, extra))
                     w0 = time.perf_counter()
                     report = scheme.advance(step_dt)
                     coupling_wall += time.perf_counter() - w0
@@ -158,10 +168,11 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
                         log_wall += time.perf_counter() - w0
                     if scene.probe_schedule.due(solver.n_steps, solver.t):
                         _sample(probes, solver, out)
-                    if scene.snapshot_schedule is not None and scene.snapshot_schedule.due(solver.n_steps, solver.t):
-                        out.snapshot(solver.t, [solver.fluid, solver.solid])
-                    while extra and solver.t >= extra[0] - 1e-12:
+                    snap = scene.snapshot_schedule is not None and scene.snapshot_schedule.due(solver.n_steps, solver.t)
+                    while extra and reached(solver.t, extra[0]):
                         extra.pop(0)
+                        snap = True
+                    if snap:  # once, where a listed time falls on the schedule's
                         out.snapshot(solver.t, [solver.fluid, solver.solid])
                     bar.update(solver.n_steps, solver.t, step_dt, solver.u_max)
             except SimulationError as err:
@@ -180,6 +191,13 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True) -> RunResult:
                "steps_not_converged": int(not_converged), "fluid_wall_s": fluid.wall_s,
                "coupling_wall_s": coupling_wall, "log_wall_s": log_wall}
     return RunResult(Path(folder), solver.n_steps, wall, rate, error, solver.t, summary)
+
+
+def _output_times(scene: Scene, extra: list[float]) -> tuple[float | None, ...]:
+    """The next time (s) each output wants: the first listed snapshot time not yet written,
+    each time-based schedule's next time (None for step schedules), and t_end."""
+    schedules = (scene.probe_schedule, scene.snapshot_schedule, scene.coupling_schedule)
+    return (extra[0] if extra else None, scene.t_end) + tuple(s.next_time() for s in schedules if s is not None)
 
 
 def _sample(probes: list, solver: FluidSolver, out: RunWriter) -> None:

@@ -1,10 +1,13 @@
-"""Run output: run.h5 (snapshots, time series, parameters) with an XDMF sidecar
-that ParaView opens, and probes.csv.  Every write is flushed, so a run that
-stops early leaves readable files."""
+"""Run output: run.h5 (snapshots, time series with their units, parameters) with an XDMF
+sidecar that ParaView opens, probes.csv with its units in probes.units.json, and view.py,
+a pvpython script that shows the run.  Every write is flushed, so a run that stops early
+leaves readable files."""
 from __future__ import annotations
 
 import csv
 import json
+import os
+import shutil
 from pathlib import Path
 
 from typing import TYPE_CHECKING
@@ -15,13 +18,24 @@ import numpy as np
 if TYPE_CHECKING:
     from .schemes import StepReport
 
-SNAPSHOT_FIELDS = ("rho", "p", "kind", "phase", "ident")
+SNAPSHOT_FIELDS = ("rho", "p", "kind", "phase", "group", "ident")
+SNAPSHOT_UNITS = {"pos": "m", "vel": "m/s", "rho": "kg/m^3", "p": "Pa", "kind": "", "phase": "", "group": "",
+                  "ident": ""}
+CONNECTIVITY = "connectivity"
+UNITS_FILE = "probes.units.json"
+VIEW_SCRIPT = Path(__file__).with_name("view_script.py")
 
 
 class RunWriter:
-    """Writes one run folder.  Use as a context manager; ``close`` is safe to call twice."""
+    """Writes one run folder.  Use as a context manager; ``close`` is safe to call twice.
 
-    def __init__(self, folder: Path, params: dict, series_names: tuple[str, ...]) -> None:
+    ``series_units``: the unit of each of ``series_names`` (e.g. "Pa", "m", "N/m"; "" where a
+    probe gives none), stored as the ``units`` attribute of each run.h5 series and in
+    probes.units.json ({column: unit}, time in s).  probes.csv itself stays a plain CSV with
+    one header row, so that pandas, spreadsheets and ParaView's CSV reader open it as it is."""
+
+    def __init__(self, folder: Path, params: dict, series_names: tuple[str, ...],
+                 series_units: tuple[str, ...] | None = None) -> None:
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
         self.h5 = h5py.File(self.folder / "run.h5", "w")
@@ -29,10 +43,19 @@ class RunWriter:
         for k, v in params.items():
             if isinstance(v, (int, float, str, bool)):
                 self.h5.attrs[k] = v
+        self._dx = params.get("dx")
         self.names = ("time",) + tuple(series_names)
+        units = ("s",) + (tuple(series_units) if series_units is not None else ("",) * len(series_names))
+        if len(units) != len(self.names):
+            raise ValueError(f"series_units: {len(units) - 1} units for {len(series_names)} series")
+        self.units = dict(zip(self.names, units))
         grp = self.h5.create_group("series")
         self._series = {n: grp.create_dataset(n, shape=(0,), maxshape=(None,), dtype="f8", chunks=(1024,)) for n in self.names}
+        for n, ds in self._series.items():
+            ds.attrs["units"] = self.units[n]
         self.h5.create_group("snapshots")
+        _write_atomic(self.folder / UNITS_FILE, json.dumps(self.units, indent=1) + "\n")
+        shutil.copyfile(VIEW_SCRIPT, self.folder / "view.py")
         self._csv_file = open(self.folder / "probes.csv", "w", newline="")
         self._csv = csv.writer(self._csv_file)
         self._csv.writerow(self.names)
@@ -68,7 +91,9 @@ class RunWriter:
         self.h5.flush()
 
     def snapshot(self, t: float, sets: list) -> None:
-        """Particle snapshot of the given ParticleSets (positions as x, z, 0 for ParaView)."""
+        """Particle snapshot at t (s) of the given ParticleSets: positions as (x, z, 0) for ParaView,
+        each field with its ``units`` attribute, and the XDMF connectivity 0..n-1 (one vertex cell
+        per particle), so that the snapshot's size may differ from the last one's."""
         k = len(self._snap_times)
         g = self.h5["snapshots"].create_group(f"{k:05d}")
         g.attrs["time"] = t
@@ -79,12 +104,18 @@ class RunWriter:
         g.create_dataset("vel", data=np.column_stack([vel, np.zeros(n)]))
         for name in SNAPSHOT_FIELDS:
             g.create_dataset(name, data=np.concatenate([getattr(s, name) for s in sets]))
+        for name, unit in SNAPSHOT_UNITS.items():
+            g[name].attrs["units"] = unit
+        # 0..n-1 is a few bytes once compressed; a dataset per snapshot keeps each snapshot whole
+        g.create_dataset(CONNECTIVITY, data=np.arange(n, dtype=np.int32), compression="gzip", shuffle=True,
+                         chunks=(min(max(n, 1), 65536),))
         self._snap_times.append(t)
         self._snap_sizes.append(n)
         self._flush_rows()
         self._write_xdmf()
 
     def _write_xdmf(self) -> None:
+        """run.xdmf over all snapshots so far, replaced atomically (a reader never sees half a file)."""
         grids = []
         for k, (t, n) in enumerate(zip(self._snap_times, self._snap_sizes)):
             base = f"run.h5:/snapshots/{k:05d}"
@@ -94,19 +125,22 @@ class RunWriter:
                 for name in SNAPSHOT_FIELDS
             )
             grids.append(
-                f'<Grid Name="t{k}" GridType="Uniform"><Time Value="{t:.9g}"/>'
-                f'<Topology TopologyType="Polyvertex" NumberOfElements="{n}"/>'
+                f'<Grid Name="t{k}" GridType="Uniform"><Time Value="{float(t)!r}"/>'
+                f'<Topology TopologyType="Polyvertex" NumberOfElements="{n}" NodesPerElement="1">'
+                f'<DataItem Dimensions="{n}" NumberType="Int" Precision="4" Format="HDF">{base}/{CONNECTIVITY}</DataItem>'
+                f'</Topology>'
                 f'<Geometry GeometryType="XYZ"><DataItem Dimensions="{n} 3" NumberType="Float" Precision="8" Format="HDF">{base}/pos</DataItem></Geometry>'
                 f'<Attribute Name="velocity" AttributeType="Vector" Center="Node"><DataItem Dimensions="{n} 3" NumberType="Float" Precision="8" Format="HDF">{base}/vel</DataItem></Attribute>'
                 f"{attrs}</Grid>"
             )
+        spacing = f'<Information Name="dx" Value="{self._dx!r}"/>' if isinstance(self._dx, (int, float)) else ""
         text = (
-            '<?xml version="1.0" ?>\n<Xdmf Version="3.0"><Domain>'
+            f'<?xml version="1.0" ?>\n<Xdmf Version="3.0"><Domain>{spacing}'
             '<Grid Name="particles" GridType="Collection" CollectionType="Temporal">\n'
             + "\n".join(grids)
             + "\n</Grid></Domain></Xdmf>\n"
         )
-        (self.folder / "run.xdmf").write_text(text)
+        _write_atomic(self.folder / "run.xdmf", text)
 
     def close(self) -> None:
         if self._closed:
@@ -117,12 +151,38 @@ class RunWriter:
         self._closed = True
 
 
+def _write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to a temporary file beside ``path``, then rename it onto ``path``."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
 def _xdmf_type(name: str) -> str:
-    return "Int" if name in ("kind", "phase", "ident") else "Float"
+    return "Int" if name in ("kind", "phase", "group", "ident") else "Float"
 
 
 def _xdmf_prec(name: str) -> str:
-    return {"kind": "1", "phase": "1", "ident": "8"}.get(name, "8")
+    return {"kind": "1", "phase": "1", "group": "4", "ident": "8"}.get(name, "8")
+
+
+def column_units(probes: list) -> tuple[str, ...]:
+    """The unit of every column of ``probes`` (each probe's ``units``, one per name); a probe
+    without ``units`` gets "" for its columns."""
+    out: tuple[str, ...] = ()
+    for p in probes:
+        units = getattr(p, "units", None)
+        if units is None:
+            units = ("",) * len(p.names)
+        if len(units) != len(p.names):
+            raise ValueError(f"probe {getattr(p, 'name', p)!r}: {len(units)} units for columns {p.names}")
+        out += tuple(units)
+    return out
+
+
+def read_units(folder: Path) -> dict[str, str]:
+    """The unit of each time-series column of a run folder (probes.units.json)."""
+    return json.loads((Path(folder) / UNITS_FILE).read_text())
 
 
 def read_series(folder: Path) -> dict[str, np.ndarray]:
@@ -153,7 +213,7 @@ def read_snapshot(folder: Path, t: float) -> dict[str, np.ndarray | float]:
             raise ValueError(f"{folder}: run.h5 holds no snapshot")
         best = min(keys, key=lambda k: abs(snaps[k].attrs["time"] - t))
         g = snaps[best]
-        out: dict[str, np.ndarray | float] = {k: g[k][()] for k in g}
+        out: dict[str, np.ndarray | float] = {k: g[k][()] for k in g if k != CONNECTIVITY}
         out["time"] = float(g.attrs["time"])
         return out
 

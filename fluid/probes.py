@@ -1,6 +1,7 @@
 """Probes: what a run measures, each sampled on a schedule by the run loop.
 
-Every probe has ``names`` (its columns) and ``sample(solver) -> tuple``.
+Every probe has ``names`` (its columns), ``units`` (the unit of each column: Pa, m, m/s,
+N/m, N m/m) and ``sample(solver) -> tuple``.
 Kernel interpolation reuses the engine's cell lists (no search of its own).
 """
 from __future__ import annotations
@@ -94,6 +95,10 @@ class PressureProbe(_PointProbe):
     def names(self) -> tuple[str, ...]:
         return (self.name,)
 
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("Pa",)
+
     def sample(self, solver) -> tuple[float, ...]:
         s = self._sums(solver)
         return (float(s[1] / s[0]) if s[0] > 0 else float("nan"),)
@@ -149,6 +154,10 @@ class WallSensor:
     def names(self) -> tuple[str, ...]:
         return (self.name,)
 
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("Pa",)
+
     def sample(self, solver) -> tuple[float, ...]:
         f, g = solver.fluid, solver.grid
         if self._wet is None:
@@ -190,6 +199,10 @@ class WaveGauge:
     def names(self) -> tuple[str, ...]:
         return (self.name,)
 
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("m",)
+
     def sample(self, solver) -> tuple[float, ...]:
         f, g = solver.fluid, solver.grid
         kernel_sum_line(self.x, self._zs, f.pos, f.vel, f.rho, f.p, f.mass, solver.fcells.start, g.x0, g.z0, g.size,
@@ -212,6 +225,10 @@ class VelocityGauge(_PointProbe):
     def names(self) -> tuple[str, ...]:
         return (f"{self.name}_u", f"{self.name}_w")
 
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("m/s", "m/s")
+
     def sample(self, solver) -> tuple[float, ...]:
         s = self._sums(solver)
         if s[0] <= 0:
@@ -230,6 +247,10 @@ class SurgeFront:
     def names(self) -> tuple[str, ...]:
         return (self.name,)
 
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("m",)
+
     def sample(self, solver) -> tuple[float, ...]:
         return (float(front_position(solver.fluid.pos, self.z_max)),)
 
@@ -245,6 +266,10 @@ class GroupForce:
     def names(self) -> tuple[str, ...]:
         return (f"{self.name}_fx", f"{self.name}_fz", f"{self.name}_my")
 
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("N/m", "N/m", "N m/m")
+
     def sample(self, solver) -> tuple[float, ...]:
         return tuple(float(v) for v in solver.group_force[self.group])
 
@@ -258,6 +283,10 @@ class MaxSpeed:
     @property
     def names(self) -> tuple[str, ...]:
         return (self.name,)
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("m/s",)
 
     def sample(self, solver) -> tuple[float, ...]:
         return (solver.u_max,)

@@ -12,6 +12,8 @@ class Shep(VelocityGauge):
     @property
     def names(self):
         return (f"{self.name}_u", f"{self.name}_w", f"{self.name}_s")
+    @property
+    def units(self): return ("m/s", "m/s", "1")
     def sample(self, solver):
         s = self._sums(solver)
         if s[0] <= 0:
@@ -23,6 +25,8 @@ class Nearest:
     name: str; x: float; z: float
     @property
     def names(self): return (f"{self.name}_u", f"{self.name}_w", f"{self.name}_px", f"{self.name}_pz")
+    @property
+    def units(self): return ("m/s", "m/s", "m", "m")
     def sample(self, solver):
         p = solver.fluid.pos; d2 = (p[:,0]-self.x)**2 + (p[:,1]-self.z)**2
         i = int(np.argmin(d2)); v = solver.fluid.vel[i]
