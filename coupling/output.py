@@ -8,6 +8,7 @@ import csv
 import json
 import os
 import shutil
+from collections.abc import Iterator
 from pathlib import Path
 
 from typing import TYPE_CHECKING
@@ -216,6 +217,19 @@ def read_snapshot(folder: Path, t: float) -> dict[str, np.ndarray | float]:
         out: dict[str, np.ndarray | float] = {k: g[k][()] for k in g if k != CONNECTIVITY}
         out["time"] = float(g.attrs["time"])
         return out
+
+
+def iter_snapshots(folder: Path, fields: tuple[str, ...]) -> Iterator[dict[str, np.ndarray | float]]:
+    """The run's snapshots in time order, each a dict of the arrays ``fields`` (of pos, vel,
+    rho, p, kind, phase, group, ident) with its ``time`` (s); run.h5 is held open meanwhile
+    (without HDF5's file lock, as ``read_series``)."""
+    with h5py.File(Path(folder) / "run.h5", "r", locking=False) as f:
+        snaps = f["snapshots"]
+        for key in sorted(snaps, key=lambda k: snaps[k].attrs["time"]):
+            g = snaps[key]
+            out: dict[str, np.ndarray | float] = {name: g[name][()] for name in fields}
+            out["time"] = float(g.attrs["time"])
+            yield out
 
 
 KINEMATICS_FIELDS = ("x", "z", "theta", "vx", "vz", "omega", "ax", "az", "alpha")

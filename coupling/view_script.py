@@ -3,7 +3,7 @@ solids dark grey.  oceansph copies it into every run folder (from coupling/view_
 it runs under ParaView's Python, not the toolkit's.
 
     pvpython view.py [--time T] [--png FILE]   # a screenshot, by default view.png beside run.xdmf
-    xvfb-run -a pvpython view.py               # the same on a machine without a display
+    xvfb-run -a -s -noreset pvpython view.py   # the same on a machine without a display
     paraview --script=view.py                  # the same pipeline in ParaView's window
 
 run.xdmf is opened with ParaView's default XDMF 3 reader (Xdmf3ReaderS, what File > Open
@@ -51,18 +51,22 @@ def _kind_range(source, lo: int, hi: int):
     return sel
 
 
-def show(reader, folder: Path, time: float | None = None, png: Path | None = None,
-         size: tuple[int, int] = (1600, 600)):
-    """Show the run at ``time`` (s; the last snapshot when None) in a 2D view: fluid and open-boundary
-    buffer coloured by p (Pa) over that snapshot's range, walls grey, moving solids dark grey, each
-    particle a disc of the run's spacing.  Saves a screenshot to ``png`` where given; returns the view."""
+def show(reader, folder: Path, time: float | None = None, png: Path | None = None, width: int = 1600):
+    """Show the run at ``time`` (s; the last snapshot when None) in a 2D view ``width`` pixels
+    wide, as tall as the tank's shape asks: fluid and open-boundary buffer coloured by p (Pa)
+    over that snapshot's range, walls grey, moving solids dark grey, each particle a disc of the
+    run's spacing.  Saves a screenshot to ``png`` where given; returns the view."""
     from paraview import simple
 
     facts = run_facts(folder)
     times = list(reader.TimestepValues) if reader.TimestepValues else facts["times"]
     t = times[-1] if time is None else min(times, key=lambda v: abs(v - time))
+    reader.UpdatePipeline(t)
+    x0, x1, z0, z1 = reader.GetDataInformation().GetBounds()[:4]
+    span_x, span_z = max(x1 - x0, 1e-9), max(z1 - z0, 1e-9)
+    height = int(min(1000, max(320, 1.15 * width * span_z / span_x + 140)))
     view = simple.GetActiveViewOrCreate("RenderView")
-    view.ViewSize = list(size)
+    view.ViewSize = [width, height]
     view.ViewTime = t
     view.OrientationAxesVisibility = 0
     view.Background = [1.0, 1.0, 1.0]
@@ -75,11 +79,13 @@ def show(reader, folder: Path, time: float | None = None, png: Path | None = Non
     fluid_display = None
     for source, colour in parts:
         source.UpdatePipeline(t)
+        if source.GetDataInformation().GetNumberOfPoints() == 0:
+            continue
         display = simple.Show(source, view)
         if facts["dx"] is not None:
             display.SetRepresentationType("Point Gaussian")
             display.ShaderPreset = "Plain circle"
-            display.GaussianRadius = 0.5 * facts["dx"]
+            display.GaussianRadius = 0.55 * facts["dx"]  # discs that just touch
         else:
             display.SetRepresentationType("Points")
             display.PointSize = 3.0
@@ -95,15 +101,21 @@ def show(reader, folder: Path, time: float | None = None, png: Path | None = Non
         bar = simple.GetScalarBar(lut, view)
         bar.Title, bar.ComponentTitle = "p (Pa)", ""
         bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
+        bar.Orientation, bar.WindowLocation = "Horizontal", "Upper Right Corner"
     label = simple.Text(Text=f"t = {t:.3f} s")
     text = simple.Show(label, view)
     text.Color, text.WindowLocation, text.FontSize = [0.0, 0.0, 0.0], "Upper Left Corner", 14
     view.InteractionMode = "2D"
-    view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = [0, 0, 1], [0, 0, 0], [0, 1, 0]
-    simple.ResetCamera(view)
+    simple.Render(view)  # the first render resets the camera: place it after
+    # the tank fills the width (or the height, less a band above it for the colour bar), at the bottom
+    scale = 0.52 * max(span_z + 0.16 * span_x * height / width, span_x * height / width)  # half the view's height
+    centre = [0.5 * (x0 + x1), z0 + 0.92 * scale, 0.0]
+    view.CameraFocalPoint, view.CameraPosition, view.CameraViewUp = centre, centre[:2] + [10.0], [0.0, 1.0, 0.0]
+    view.CameraParallelProjection = 1
+    view.CameraParallelScale = scale
     simple.Render(view)
     if png is not None:
-        simple.SaveScreenshot(str(png), view, ImageResolution=list(size))
+        simple.SaveScreenshot(str(png), view, ImageResolution=[width, height])
     return view
 
 

@@ -27,6 +27,21 @@ def _parser() -> argparse.ArgumentParser:
     rep = sub.add_parser("report", help="recompute a run folder's figures and plots",
                          description="Recompute summary.json figures and PNG plots of a run folder from its run.h5.")
     rep.add_argument("folder", type=Path)
+    ani = sub.add_parser("animate", help="a run folder's snapshots as a movie (or one frame as a PNG)",
+                         description=(
+        "Draw a run folder's snapshots with matplotlib: walls grey, moving solids dark grey with each solid "
+        "group outlined, the fluid coloured by FIELD on a scale fixed over all frames (1st-99th percentile), "
+        "the time on each frame. An .mp4 needs ffmpeg on PATH (else a .gif is written); a .png is the one "
+        "snapshot nearest --time."))
+    ani.add_argument("folder", type=Path, help="run folder (holds run.h5)")
+    ani.add_argument("--field", default="p", choices=("p", "rho", "speed", "kind", "phase"),
+                     help="what colours the fluid: p (Pa), rho (kg/m^3), speed |u| (m/s), kind, phase (default p)")
+    ani.add_argument("--out", type=Path, help="FILE.mp4, FILE.gif or FILE.png (default FOLDER/movie_FIELD.mp4, "
+                                              ".gif without ffmpeg)")
+    ani.add_argument("--fps", type=float, default=10.0, help="frames per second (default 10)")
+    ani.add_argument("--time", type=float, help="with --out FILE.png: the snapshot nearest this time (s; default the last)")
+    ani.add_argument("--zmax", type=float, help="top of the view (m; default a little above the highest fluid)")
+    ani.add_argument("--quiet", action="store_true", help="no progress line")
     lst = sub.choices["list"]
     lst.add_argument("--params", action="store_true", help="show each study's parameters and defaults")
     exp = sub.add_parser("export-fmu", help="export a rigid-body model as an FMI 2.0 co-simulation FMU",
@@ -93,6 +108,11 @@ def main(argv: list[str] | None = None) -> int:
 
             summary = report_folder(args.folder)
             print(json.dumps({k: v for k, v in summary.items() if k != "parameters"}, indent=2))
+            return 0
+        if args.command == "animate":
+            from .animate import animate
+
+            print(animate(args.folder, args.field, args.out, args.fps, args.time, args.zmax, progress=not args.quiet))
             return 0
         from bodies import export_cli
 
