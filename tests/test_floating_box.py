@@ -104,7 +104,9 @@ def test_beam_is_a_fixed_group_on_the_bed():
 
 def test_fmu_is_exported_into_the_run_folder_and_a_partial_run_reports(tmp_path):
     pytest.importorskip("casadi")
-    s = run_study("floating_box", {"dx": 0.02, "t_end": STEPS_T, "body_solver": "fmu"}, tmp_path, progress=False)
+    # probes every step, so that rows after t = 0 exist (the schedule's first time after t = 0 is 0.01 s)
+    s = run_study("floating_box", {"dx": 0.02, "t_end": STEPS_T, "body_solver": "fmu", "probe_interval": STEPS_T / 5},
+                  tmp_path, progress=False)
     assert s["status"] == "completed" and (tmp_path / "box.fmu").is_file()
     assert s["parameters"]["fmu_path"] == str(tmp_path / "box.fmu")
     # as a run killed at t = 0.001 s of 9 s: its summary says "running" and run.h5 asks for 9 s

@@ -21,8 +21,12 @@ def test_study_smoke(name, tmp_path):
     assert on_disk["n_steps"] > 0 and on_disk["n_particles"] > on_disk["n_fluid"] > 0
     assert (tmp_path / "run.xdmf").read_text().count("<Grid Name=") >= 1
     assert list(tmp_path.glob("*.png"))
+    units = json.loads((tmp_path / "probes.units.json").read_text())
+    assert ",".join(units) == open(tmp_path / "probes.csv").readline().strip()  # a unit for every column
+    assert all(units.values()), [k for k, u in units.items() if not u]
     with h5py.File(tmp_path / "run.h5") as f:
         assert f["series"]["time"].shape[0] == sum(1 for _ in open(tmp_path / "probes.csv")) - 1
+        assert {k: f["series"][k].attrs["units"] for k in f["series"]} == units
         assert json.loads(f.attrs["parameters"])["dx"] == study.quick["dx"]
 
 
