@@ -4,7 +4,7 @@ it runs under ParaView's Python, not the toolkit's.
 
     pvpython view.py [--time T] [--png FILE]   # a screenshot, by default view.png beside run.xdmf
     xvfb-run -a -s -noreset pvpython view.py   # the same on a machine without a display
-    paraview --script=view.py                  # the same pipeline in ParaView's window
+    cd RUNFOLDER && paraview --script=view.py  # the same pipeline in ParaView's window
 
 run.xdmf is opened with ParaView's default XDMF 3 reader (Xdmf3ReaderS, what File > Open
 picks); ``open_run(folder, legacy=True)`` opens it with the legacy XDMFReader instead.
@@ -51,11 +51,12 @@ def _kind_range(source, lo: int, hi: int):
     return sel
 
 
-def show(reader, folder: Path, time: float | None = None, png: Path | None = None, width: int = 1600):
+def show(reader, folder: Path, time: float | None = None, png: Path | None = None, width: int | None = 1600):
     """Show the run at ``time`` (s; the last snapshot when None) in a 2D view ``width`` pixels
-    wide, as tall as the tank's shape asks: fluid and open-boundary buffer coloured by p (Pa)
-    over that snapshot's range, walls grey, moving solids dark grey, each particle a disc of the
-    run's spacing.  Saves a screenshot to ``png`` where given; returns the view."""
+    wide, as tall as the tank's shape asks (width None: the view keeps its size, as ParaView's
+    window has it): fluid and open-boundary buffer coloured by p (Pa) over that snapshot's
+    range, walls grey, moving solids dark grey, each particle a disc of the run's spacing.
+    Saves a screenshot to ``png`` where given; returns the view."""
     from paraview import simple
 
     facts = run_facts(folder)
@@ -64,9 +65,12 @@ def show(reader, folder: Path, time: float | None = None, png: Path | None = Non
     reader.UpdatePipeline(t)
     x0, x1, z0, z1 = reader.GetDataInformation().GetBounds()[:4]
     span_x, span_z = max(x1 - x0, 1e-9), max(z1 - z0, 1e-9)
-    height = int(min(1000, max(320, 1.15 * width * span_z / span_x + 140)))
     view = simple.GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [width, height]
+    if width is None:
+        width, height = view.ViewSize
+    else:
+        height = int(min(1000, max(320, 1.15 * width * span_z / span_x + 140)))
+        view.ViewSize = [width, height]
     view.ViewTime = t
     view.OrientationAxesVisibility = 0
     view.Background = [1.0, 1.0, 1.0]
@@ -131,15 +135,8 @@ def main(argv: list[str]) -> None:
     print(f"screenshot: {png}")
 
 
-def _in_gui() -> bool:
-    import paraview
-
-    return bool(getattr(paraview, "fromGUI", False))
-
-
 if __name__ == "__main__":
-    if _in_gui():  # paraview --script=view.py: build the pipeline in the window, no screenshot
-        here = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
-        show(open_run(here), here)
-    else:  # no sys.exit: under Xvfb, pvpython's exit through SystemExit ends in a GLX error
-        main(sys.argv[1:])
+    if "__file__" in globals():  # pvpython view.py
+        main(sys.argv[1:])  # no sys.exit: under Xvfb, pvpython's exit through SystemExit ends in a GLX error
+    else:  # paraview --script=view.py runs it without __file__, in the working folder: the pipeline in the window
+        show(open_run(Path.cwd()), Path.cwd(), width=None)
