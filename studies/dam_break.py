@@ -109,6 +109,16 @@ class Params(Numerics):
         return self.H
 
     @property
+    def probe_schedule(self) -> Schedule:
+        """Probes every probe_interval t*; with a fixed dt, every whole number of steps nearest to
+        it, so that no step is shortened to land on a probe time (the fixed dt of dx = 0.005,
+        1e-4 s, is 0.29 of 0.002 t*: aligned steps would be 15 % more steps, and other steps)."""
+        interval = self.probe_interval * self.time_scale
+        if self.step is None:
+            return Schedule(interval=interval)
+        return Schedule(steps=max(1, round(interval / self.step)))
+
+    @property
     def particle_estimate(self) -> float:
         """The water column and the box's wall layers (closed lid)."""
         t = self.wall_layers * self.dx
@@ -132,7 +142,7 @@ def build(p: Params) -> Scene:
     params = asdict(p) | {"c0": c0, "dt_used": p.step, "t_end_used": p.run_time, "tank_length_used": p.tank,
                           "tank_height_used": p.height, "mach": math.sqrt(2 * p.g * p.H) / c0}
     return Scene("dam_break", solver, p.run_time, p.step, params, probes,
-                 Schedule(interval=p.probe_interval * p.time_scale),
+                 p.probe_schedule,
                  Schedule(interval=p.snapshot_interval), snapshot_times=(SNAPSHOT_TSTAR * p.time_scale,), cfl=p.cfl)
 
 
