@@ -16,7 +16,7 @@ from typing import Any, Callable
 import h5py
 
 from coupling import RunResult, run_scene, write_summary
-from coupling.checkpoint import CheckpointError, read_checkpoint
+from coupling.checkpoint import CheckpointError, check_picklable, read_checkpoint
 from coupling.output import read_series
 
 from .cost import Plan, plan, record_rate, refuse_absurd
@@ -129,6 +129,11 @@ def _run(ready: Prepared, folder: Path, progress: bool, checkpoint_every: float 
     t0 = time.perf_counter()
     scene = study.build(params)
     setup_s = time.perf_counter() - t0
+    if checkpoint_every is not None:
+        try:
+            check_picklable({g: part.save_state() for g, part in scene.participants.items()})
+        except CheckpointError as err:
+            raise ParameterError(str(err)) from None
     cost = plan(name, params, particles=scene.solver.n_particles)
     say(cost.describe())
     scene.params = scene.params | {"study": name}
