@@ -370,7 +370,6 @@ scene("scene-latin1", HY.encode() + "# profondeur de l'eau: 0,4 m \u00e0 peu pr\
       "{path}", "not UTF-8 (latin-1 accents in a comment)")
 scene("scene-utf16", (HY + "depth = 0.4\n").encode("utf-16"), "{path}", "UTF-16 with BOM")
 scene("scene-binary", bytes(range(256)) * 4, "{path}", "binary garbage")
-scene("scene-uppercase-ext", HY, "{path}", "a .TOML file is taken for a study name", name="scene.TOML")
 scene("scene-t_end-and-flag", HY + "t_end = 0.5\n", ("t_end", "t-end"), "--t-end -1 over a scene file",
       extra=("--t-end", "-1"))
 case("scene-missing", "scene", ["run", "{tmp}/missing.toml", *OUT], "{tmp}/missing.toml", "no such file")

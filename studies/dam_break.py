@@ -57,6 +57,7 @@ class Params(Numerics):
 
     PAPER_DT: ClassVar[float | None] = PAPER_DT
     PAPER_DX: ClassVar[float | None] = PAPER_DX
+    DEPTH_FIELD: ClassVar[str] = "H"
 
     dx: float = PAPER_DX
     H: float = 0.3

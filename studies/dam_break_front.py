@@ -36,6 +36,7 @@ class Params(Numerics):
 
     PAPER_DT: ClassVar[float | None] = PAPER_DT
     PAPER_DX: ClassVar[float | None] = PAPER_DX
+    DEPTH_FIELD: ClassVar[str] = "a"
 
     dx: float = 0.00142875
     a: float = 0.05715

@@ -34,6 +34,7 @@ import numpy as np
 
 from bodies import SOLVERS, BodySpec
 from bodies.factory import resolve_solver_class
+from bodies.protocol import PROTOCOL_MEMBERS
 from coupling import BodyParticipant, RunResult, Scene
 from coupling.output import read_series
 from fluid.probes import GroupForce
@@ -99,9 +100,12 @@ class Params(FloatingBoxTankParams):
                 f"unknown body solver {name!r}: use {', '.join(SOLVERS)} or an import path package.module:Class")
         if name not in SOLVERS:
             try:
-                resolve_solver_class(name)
+                cls = resolve_solver_class(name)
             except ValueError as err:
                 raise ParameterError(f"body_solver: {err}") from None
+            lacking = [m for m in PROTOCOL_MEMBERS if not hasattr(cls, m)]
+            require(not lacking, "body_solver", f"{name} is no body solver: the class lacks {', '.join(lacking)} "
+                    f"of the bodies.BodySolver protocol")
         require(self.fmu_path is None or name == "fmu", "fmu_path", f"is for body_solver=fmu, not {name!r}")
         if self.fmu_path is not None:
             from bodies.fmu_solver import FMUError, check_fmu  # fmpy, only where an FMU is given

@@ -25,13 +25,15 @@ class Numerics:
     step's dt from eqs. 17-19 with the CFL number ``cfl``.
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
-    scaled with), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a dx, or None), ``run_time``
+    scaled with, from the field DEPTH_FIELD), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a
+    dx, or None), ``run_time``
     (s) and ``particle_estimate`` (particles, walls counted, before anything is built);
     ``check_run`` (called by ``params.resolve``) checks the engine's options and the time
     step against them."""
 
     PAPER_DT: ClassVar[float | None] = None
     PAPER_DX: ClassVar[float | None] = None
+    DEPTH_FIELD: ClassVar[str] = "depth"  # the parameter depth_scale comes from
 
     dx: float = 0.01
     h_factor: float = 1.5
@@ -102,9 +104,15 @@ class Numerics:
         limit = opt.max_stable_dt(0.0, cfl=self.cfl)
         if dt is not None and dt > limit * (1 + 1e-9):
             acoustic = self.cfl * opt.h / opt.c_max
-            field = "mu" if self.mu is not None and limit < acoustic * (1 - 1e-9) and self.dt is None else "dt"
+            if self.dt is not None:
+                field = "dt"
+            elif self.mu is not None and limit < acoustic * (1 - 1e-9):
+                field = "mu"
+            else:  # the paper's dt scaled with dx, too long for the c0 this depth gives
+                field = self.DEPTH_FIELD
             raise ParameterError(f"{field}: the fixed dt {dt:.4g} s is above the stable limit {limit:.4g} s of "
-                                 f"eqs. 17-19 (h = {opt.h:.4g} m, c0 = {opt.c_max:.4g} m/s, mu = {self.mu}, "
+                                 f"eqs. 17-19 (h = {opt.h:.4g} m, c0 = c0_factor sqrt(g d) = {opt.c_max:.4g} m/s with d = "
+                                 f"{self.depth_scale:g} m, mu = {self.mu}, "
                                  f"CFL {self.cfl:g}); set a smaller dt or dt_mode=cfl")
         return opt
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import tomllib
 from pathlib import Path
 from typing import Any, get_args, get_type_hints
@@ -130,7 +131,7 @@ def read_toml(path: Path) -> tuple[str, dict[str, Any]]:
     except OSError as err:
         raise ParameterError(f"{path}: cannot read it ({err.strerror})") from None
     except tomllib.TOMLDecodeError as err:
-        raise ParameterError(f"{path}: not valid TOML: {err}") from None
+        raise ParameterError(f"{_toml_key(path, str(err))}{path}: not valid TOML: {err}") from None
     nested = sorted(k for k, v in data.items() if isinstance(v, dict))
     if nested:
         raise ParameterError(f"{nested[0]}: a table; a scene's parameters are plain key = value lines")
@@ -138,6 +139,19 @@ def read_toml(path: Path) -> tuple[str, dict[str, Any]]:
     if not isinstance(study, str):
         raise ParameterError(f"study: the scene file {path} must name its study (study = \"dam_break\")")
     return study, data
+
+
+def _toml_key(path: Path, message: str) -> str:
+    """'KEY: ' of the line a TOML error points at (e.g. a key given twice), else ''."""
+    match = re.search(r"line (\d+)", message)
+    if not match:
+        return ""
+    try:
+        line = path.read_text(encoding="utf-8").splitlines()[int(match.group(1)) - 1]
+    except (OSError, IndexError, UnicodeDecodeError):
+        return ""
+    key = line.split("=", 1)[0].strip() if "=" in line else ""
+    return f"{key}: " if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", key) else ""
 
 
 def parse_floats(field: str, text: str, unit: str) -> tuple[float, ...]:

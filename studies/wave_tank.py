@@ -106,7 +106,8 @@ class Params(Numerics):
         super().__post_init__()
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
         require(self.dx <= self.depth / 10, "dx", f"{self.dx} m is too coarse for d = {self.depth} m (need dx <= d/10)")
-        require(self.H > 0 and self.T > 0, "H", "wave height and period must be positive")
+        require(self.H > 0, "H", f"the wave height must be positive (m), got {self.H}")
+        require(self.T > 0, "T", f"the wave period must be positive (s), got {self.T}")
         require(self.order in (1, 2), "order", f"piston theory order must be 1 or 2, got {self.order}")
         require(self.H < self.depth, "H", f"a wave {self.H} m high in water {self.depth} m deep is higher than the "
                 f"depth (waves break at H/d = 0.78 in shallow water)")
@@ -122,6 +123,9 @@ class Params(Numerics):
         xs = self.gauge_positions
         require(all(0 < x < self.flat_length for x in xs) and len(xs) >= 1, "gauges",
                 f"gauge positions {xs} must lie on the flat bed (0, {self.flat_length}) m")
+        require(len({f"{x:g}" for x in xs}) == len(xs), "gauges", f"each gauge once, got {self.gauges!r}")
+        require(0 < self.velocity_gauge_x < self.flat_length, "velocity_gauge_x",
+                f"the velocity gauge must stand over the flat bed (0, {self.flat_length}) m, got {self.velocity_gauge_x}")
         require(0 < self.velocity_gauge_z < self.depth, "velocity_gauge_z", "must be between bed and still water")
         require(self.velocity_array_count == 0 or 2 <= self.velocity_array_count <= 50, "velocity_array_count",
                 f"must be 0 (no array) or 2 to 50, got {self.velocity_array_count}")

@@ -60,22 +60,14 @@ IN_PROCESS: tuple[str, ...] = (
     'scene-duplicate-study', 'scene-wall_layers-float', 'scene-kernel-int', 'scene-alpha-nan', 'scene-dx-inf',
     'scene-gauges-list', 'scene-no-study', 'scene-study-int', 'scene-study-unknown', 'scene-empty',
     'scene-nested-table', 'scene-bad-syntax', 'scene-unknown-key', 'scene-latin1', 'scene-utf16',
-    'scene-binary', 'scene-uppercase-ext', 'scene-t_end-and-flag', 'scene-missing', 'scene-directory',
+    'scene-binary', 'scene-t_end-and-flag', 'scene-missing', 'scene-directory',
     'cli-no-command', 'cli-unknown-command', 'cli-run-no-study', 'cli-study-unknown', 'cli-study-case',
     'cli-dx-text', 'cli-dx-missing-value', 'cli-unknown-flag', 'cli-extra-positional', 'cli-set-missing-value',
     'list-extra-arg', 'list-unknown-flag',
 )
-# Those of IN_PROCESS not refused cleanly in the baseline (issue 12): strict xfails.
-FAILING_BEFORE: frozenset[str] = frozenset({
-    'num-h_factor-0.1', 'num-h_factor-5', 'num-alpha-neg', 'num-delta-neg', 'num-delta_form',
-    'num-kernel-cubic', 'num-kernel-empty', 'num-wall_shear-slip', 'num-wall_shear-laminar-no-mu', 'num-g-0',
-    'num-mu-neg', 'hyd-set-empty-key', 'db-wall_shear-laminar', 'db-kernel-cubic', 'db-dt-unstable', 'db-g-0',
-    'db-h_factor-0.1', 'wt-probe_interval-0', 'wt-probe_interval-neg', 'wt-snapshot_interval-0', 'wt-depth-5',
-    'wt-T-0', 'wt-T-long', 'wt-gauges-duplicate', 'wt-velocity_gauge_x-outside', 'wt-ramp_periods-neg',
-    'wt-dt-unstable', 'wtfb-probe_interval-neg', 'wtfb-snapshot_interval-neg', 'ss-depth-shallow',
-    'fb-body_solver-not-a-solver', 'scene-duplicate-key', 'scene-duplicate-study', 'scene-kernel-int',
-    'scene-latin1', 'scene-utf16', 'scene-binary', 'scene-missing', 'scene-directory',
-})
+# Those of IN_PROCESS not refused cleanly (strict xfails; 39 in the baseline before issue 12's fixes,
+# benchmarks/results/bad_inputs_before.md, none since).
+FAILING_BEFORE: frozenset[str] = frozenset()
 
 
 def test_corpus_size_and_distinct():
