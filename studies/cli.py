@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from .cost import MAX_PARTICLES, MAX_WALL_HOURS
-from .params import ParameterError, parse_overrides, read_toml
+from .params import ParameterError, check_scene_types, parse_overrides, read_toml
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -101,6 +101,7 @@ def _run(args: argparse.Namespace) -> int:
         study = get_study(name)
     except KeyError as err:
         raise ParameterError(err.args[0]) from None
+    check_scene_types(study.params, values)
     if args.quick:
         values |= study.quick
     overrides = parse_overrides(args.overrides)

@@ -4,7 +4,7 @@ The wall time is particles x steps over a rate in particle-steps per second: the
 last completed run of the same study measured on this machine (kept in
 ``~/.cache/oceansph/rates.json``, or ``$OCEANSPH_CACHE``), else the study's default from
 the README's benchmarks (2 cores).  A run whose estimate is beyond ``MAX_PARTICLES`` or
-``MAX_WALL_HOURS`` is refused unless the user insists (``oceansph run --force``)."""
+``MAX_WALL_HOURS``, or snapshots beyond ``MAX_OUTPUT_GB``, is refused unless the user insists (``oceansph run --force``)."""
 from __future__ import annotations
 
 import dataclasses
@@ -19,6 +19,8 @@ from .params import ParameterError
 
 MAX_PARTICLES = 5_000_000  # about 3 GB of arrays at 600 bytes per particle
 MAX_WALL_HOURS = 48.0
+MAX_OUTPUT_GB = 20.0
+SNAPSHOT_BYTES = 78  # per particle and snapshot in run.h5: pos, vel (3 x 8 each), rho, p, ident (8), group (4), kind, phase
 DEFAULT_RATES = {"dam_break": 3.0e6, "dam_break_front": 3.0e6, "hydrostatic": 2.0e6}  # particle-steps/s, 2 cores
 FALLBACK_RATE = 1.0e6  # the wave tanks' rate (README, issue 14), the slowest studies
 MIN_RECORDED_WALL_S = 5.0  # shorter runs are dominated by start-up and do not update the rate
@@ -74,6 +76,13 @@ def refuse_absurd(p: Plan, params: Any) -> None:
         size = "" if field == "dx" else f" with {field} = {getattr(params, field):g}"
         raise ParameterError(f"{field}: dx = {params.dx:g} m{size} gives about {p.particles:,} particles, beyond the "
                              f"{MAX_PARTICLES:,} this machine holds comfortably{insist}")
+    interval = getattr(params, "snapshot_interval", None)
+    if isinstance(interval, (int, float)) and interval > 0:
+        gb = params.run_time / interval * p.particles * SNAPSHOT_BYTES / 1e9
+        if gb > MAX_OUTPUT_GB:
+            raise ParameterError(f"snapshot_interval: {interval:g} s writes {params.run_time / interval:,.0f} "
+                                 f"snapshots of {p.particles:,} particles, about {gb:,.0f} GB, beyond the "
+                                 f"{MAX_OUTPUT_GB:g} GB limit{insist}")
     hours = p.wall_s / 3600.0
     if hours > MAX_WALL_HOURS:
         opt = params.fluid_options(params.depth_scale)

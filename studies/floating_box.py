@@ -42,7 +42,7 @@ from wavemaker import WaveTheoryWarning, group_velocity
 
 from . import wave_tank
 from .motion_analysis import best_shift, drift_velocity, front_arrival, rms_error, trend_and_harmonics, whole_periods
-from .params import ParameterError, parse_floats, require
+from .params import ParameterWarning, ParameterError, parse_floats, require
 from .plots import curves, pressure_snapshots
 from .registry import Study
 from .tank import RHO_WATER
@@ -114,6 +114,8 @@ class Params(FloatingBoxTankParams):
                 check_fmu(self.fmu_path)
             except FMUError as err:
                 raise ParameterError(f"fmu_path: {err}") from None
+        require(abs(self.time_shift) < self.t_end, "time_shift",
+                f"{self.time_shift} s moves the run past the whole record (t_end = {self.t_end:g} s)")
         require(self.coupling in ("explicit", "implicit"), "coupling",
                 f"must be 'explicit' or 'implicit', got {self.coupling!r}")
         require(self.coupling_tol > 0, "coupling_tol", f"must be positive, got {self.coupling_tol}")
@@ -132,7 +134,12 @@ class Params(FloatingBoxTankParams):
         require(x0 > reach and x1 < self.flat_length, "box_x",
                 f"the box [{x0:.3g}, {x1:.3g}] m must lie in the water over the flat bed, clear of the piston "
                 f"({reach:.3g}, {self.flat_length}) m")
+        require(all(not x0 - self.dx <= x <= x1 + self.dx for x in self.gauge_positions), "gauges",
+                f"a wave gauge through the box [{x0:.3g}, {x1:.3g}] m reads the box, not the water: {self.gauges!r}")
         require(all(0.0 < t for t in self.snapshot_times), "pressure_snapshots", "times must be positive (s)")
+        if any(t > self.t_end for t in self.snapshot_times):
+            warnings.warn(f"pressure_snapshots: times {self.pressure_snapshots!r} after the run's end "
+                          f"({self.t_end:g} s) are not written", ParameterWarning, stacklevel=2)
 
     @property
     def draft(self) -> float:
@@ -348,4 +355,4 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
 
 
 STUDY = Study("floating_box", "freely floating box in waves (paper 3.5, Figs. 20-23) vs Ren et al. (2015)", Params,
-              build, report, quick={"dx": 0.02, "t_end": 0.01}, prepare=prepare)
+              build, report, quick={"dx": 0.02, "t_end": 0.01, "snapshot_time": 0.01, "pressure_snapshots": "0.01"}, prepare=prepare)

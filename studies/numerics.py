@@ -12,7 +12,8 @@ from .params import ParameterError, ParameterWarning, require
 from .tank import sound_speed, water_eos
 
 MIN_DX = 1e-5  # m
-MIN_C0_FACTOR = 10.0  # c0 >= 10 sqrt(g d): Mach <= 0.14, density within about 1 % (Monaghan 1994)
+MIN_C0_FACTOR = 10.0
+REFUSED_C0_FACTOR = 3.0  # Mach 0.47: density varies by 10 % and more  # c0 >= 10 sqrt(g d): Mach <= 0.14, density within about 1 % (Monaghan 1994)
 
 
 @dataclass
@@ -57,6 +58,13 @@ class Numerics:
         require(self.dt_mode in ("fixed", "cfl"), "dt_mode", f"must be 'fixed' or 'cfl', got {self.dt_mode!r}")
         require(self.dt is None or self.dt > 0, "dt", f"must be positive, got {self.dt}")
         require(0 < self.cfl <= 1, "cfl", f"must be in (0, 1], got {self.cfl}")
+        require(self.c0_factor >= REFUSED_C0_FACTOR, "c0_factor", f"{self.c0_factor:g} puts the Mach number at "
+                f"{math.sqrt(2) / self.c0_factor:.2g}: the flow is compressible, not weakly so (need >= "
+                f"{REFUSED_C0_FACTOR:g}; 10 is the rule)")
+        require(self.dt is None or self.dt_mode == "fixed", "dt",
+                f"is for dt_mode=fixed; dt_mode={self.dt_mode} takes each step from eqs. 17-19")
+        require(self.wall_shear != "laminar" or self.mu is None or self.mu > 0, "mu",
+                "wall_shear=laminar with mu = 0 is free slip: set mu > 0 (water: 1e-3 Pa s) or wall_shear=none")
 
     def time_step(self, paper_dt: float | None = None, paper_dx: float | None = None) -> float | None:
         """The fixed dt (s), or None where each step takes it from eqs. 17-19 (dt_mode "cfl")."""

@@ -102,6 +102,23 @@ def _named(err: Exception, given: dict[str, Any], cls: type) -> ParameterError:
     return ParameterError(f"{name}: {value!r} puts the scene out of range ({type(err).__name__}: {text})")
 
 
+def check_scene_types(cls: type, values: dict[str, Any]) -> None:
+    """A scene file's values against the types of ``cls``'s fields (TOML has types, so a
+    string for a number, a number for a flag, or a list is refused, not converted)."""
+    hints = get_type_hints(cls)
+    for name, value in values.items():
+        kind = hints.get(name)
+        if kind is None:
+            continue  # an unknown key is named by resolve
+        allowed = tuple(k for k in (get_args(kind) or (kind,)) if k is not type(None))
+        ok = (isinstance(value, bool) if bool in allowed else
+              (isinstance(value, (int, float)) and not isinstance(value, bool)) if (float in allowed or int in allowed)
+              else isinstance(value, str) if str in allowed else True)
+        if not ok:
+            want = " or ".join(k.__name__ for k in allowed)
+            raise ParameterError(f"{name}: the scene file gives {value!r} ({type(value).__name__}); write a {want}")
+
+
 def parse_overrides(pairs: list[str]) -> dict[str, str]:
     """``key=value`` strings to a dict; a malformed one is named."""
     out: dict[str, str] = {}

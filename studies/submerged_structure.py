@@ -34,7 +34,7 @@ from fluid.probes import GroupForce, PressureProbe, WaveGauge
 from wavemaker import WaveTheoryWarning, arrival_time, wave_for_piston, zero_upcrossing
 
 from .motion_analysis import oscillation, trend_and_harmonics, whole_periods
-from .params import parse_floats, require
+from .params import ParameterWarning, parse_floats, require
 from .plots import curves, pressure_snapshots
 from .registry import Study
 from .tank import RHO_WATER
@@ -68,7 +68,11 @@ class Params(TankParams):
         require(self.beam_height > 0, "beam_height", f"must be positive (m), got {self.beam_height}")
         require(self.beam_height < self.depth - 2 * self.dx, "beam_height",
                 f"{self.beam_height} m does not leave the beam submerged in d = {self.depth} m")
-        require(self.beam_thickness > 0, "beam_thickness", f"must be positive (m), got {self.beam_thickness}")
+        require(self.beam_thickness >= self.dx, "beam_thickness",
+                f"{self.beam_thickness} m is thinner than a particle (dx = {self.dx} m)")
+        x0, x1 = self.beam_x, self.beam_x + self.beam_thickness
+        require(all(not x0 - self.dx <= x <= x1 + self.dx for x in self.gauge_positions), "gauges",
+                f"a wave gauge in the beam [{x0:g}, {x1:g}] m reads the beam, not the water: {self.gauges!r}")
         require(self.H + 3 * self.dx < self.beam_x and self.beam_x + self.beam_thickness < self.flat_length,
                 "beam_x", f"the beam [{self.beam_x}, {self.beam_x + self.beam_thickness}] m must stand on the flat "
                 f"bed clear of the piston ({self.H + 3 * self.dx:.3g}, {self.flat_length}) m")
@@ -80,6 +84,9 @@ class Params(TankParams):
                 f"WG3 must be behind the beam on the flat bed ({self.beam_x + self.beam_thickness:.3g}, "
                 f"{self.flat_length}) m, got {self.wg3_x}")
         require(all(t > 0 for t in self.snapshot_times), "pressure_snapshots", "times must be positive (s)")
+        if any(t > self.t_end for t in self.snapshot_times):
+            warnings.warn(f"pressure_snapshots: times {self.pressure_snapshots!r} after the run's end "
+                          f"({self.t_end:g} s) are not written", ParameterWarning, stacklevel=2)
 
     @property
     def snapshot_times(self) -> tuple[float, ...]:
@@ -173,4 +180,5 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
 
 
 STUDY = Study("submerged_structure", "submerged beam in the wave tank (paper 3.4, Figs. 16-19): sensor P*, loads, WG3",
-              Params, build, report, quick={"dx": 0.025, "t_end": 0.01})
+              Params, build, report, quick={"dx": 0.025, "t_end": 0.01, "snapshot_time": 0.01,
+                                                   "pressure_snapshots": "0.01"})

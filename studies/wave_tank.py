@@ -148,6 +148,10 @@ class Params(Numerics):
         require(self.probe_interval > 0, "probe_interval", f"must be positive (s), got {self.probe_interval}")
         require(self.snapshot_interval > 0, "snapshot_interval", f"must be positive (s), got {self.snapshot_interval}")
         require(self.ramp_periods >= 0, "ramp_periods", f"must be zero or positive, got {self.ramp_periods}")
+        require(self.snapshot_time > 0, "snapshot_time", f"must be positive (s), got {self.snapshot_time}")
+        if self.snapshot_time > self.t_end:
+            warnings.warn(f"snapshot_time: {self.snapshot_time:g} s is after the run's end ({self.t_end:g} s): the "
+                          f"snapshot plot shows the last snapshot instead", ParameterWarning, stacklevel=2)
 
     def check_wave(self) -> None:
         """The wave against its theory: below Miche's (1944) breaking limit, its height and
@@ -575,6 +579,6 @@ class FloatingBoxTankParams(Params):
 
 
 STUDY = Study("wave_tank", "the paper's wave tank (Fig. 11-14): piston waves vs stream function / Stokes II",
-              Params, build, report, quick={"dx": 0.025, "t_end": 0.05})
+              Params, build, report, quick={"dx": 0.025, "t_end": 0.05, "snapshot_time": 0.05})
 STUDY_FB = Study("wave_tank_fb", "the floating-box wave tank without the box (d = 0.4 m, T = 1.2 s)",
-                 FloatingBoxTankParams, build, report, quick={"dx": 0.03, "t_end": 0.05})
+                 FloatingBoxTankParams, build, report, quick={"dx": 0.03, "t_end": 0.05, "snapshot_time": 0.05})
