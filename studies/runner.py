@@ -109,6 +109,12 @@ def resume_study(folder: Path, progress: bool = True, checkpoint_every: float | 
     folder = Path(folder)
     name, saved = _saved_run(folder)
     try:
+        status = json.loads((folder / "summary.json").read_text()).get("status")
+    except (OSError, ValueError):
+        status = None  # killed before its first summary, or with it
+    if status == "completed":
+        raise ParameterError(f"folder: the run in {folder} is complete; there is nothing to resume")
+    try:
         cp = read_checkpoint(folder)
     except CheckpointError as err:
         raise ParameterError(str(err)) from None

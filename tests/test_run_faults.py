@@ -164,9 +164,13 @@ def test_missing_folders_and_files_are_named(argv, field, capsys):
     assert field in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 
-def test_resume_needs_a_checkpoint(tmp_path, capsys):
+def test_resume_needs_a_checkpoint_and_an_unfinished_run(tmp_path, capsys):
     out = tmp_path / "run"
     run_study("hydrostatic", {"dx": 0.025, "t_end": 0.1}, out, progress=False)
+    assert main(["resume", str(out)]) == 2
+    assert "is complete" in capsys.readouterr().err
+    summary = json.loads((out / "summary.json").read_text())
+    (out / "summary.json").write_text(json.dumps(summary | {"status": "interrupted"}))
     assert main(["resume", str(out)]) == 2
     assert "checkpoint" in capsys.readouterr().err
 
