@@ -76,6 +76,22 @@ def refuse_absurd(p: Plan, params: Any) -> None:
         size = "" if field == "dx" else f" with {field} = {getattr(params, field):g}"
         raise ParameterError(f"{field}: dx = {params.dx:g} m{size} gives about {p.particles:,} particles, beyond the "
                              f"{MAX_PARTICLES:,} this machine holds comfortably{insist}")
+    hours = p.wall_s / 3600.0
+    if hours > MAX_WALL_HOURS:
+        opt = params.fluid_options(params.depth_scale)
+        usual = 0.25 * opt.h / opt.c_max  # the acoustic step at the paper's CFL number
+        if p.dt < 0.1 * usual:  # the step is what makes it long: say which parameter cut it
+            viscous = params.mu is not None and opt.max_stable_dt(0.0, params.cfl) < 0.1 * usual
+            field = "mu" if viscous else ("dt" if params.dt is not None else "cfl")
+        else:
+            field = "t_end" if p.steps > 1e7 else "dx"
+        why = {"mu": f"the viscous limit of eq. 18 (mu = {params.mu} Pa s) cuts dt to {p.dt:.3g} s",
+               "dt": f"dt = {p.dt:.3g} s is {usual / p.dt:.3g} times below the acoustic step {usual:.3g} s",
+               "cfl": f"CFL {params.cfl:g} cuts dt to {p.dt:.3g} s",
+               "t_end": f"{params.run_time:g} s of simulated time is {p.steps:,} steps",
+               "dx": f"dx = {params.dx:g} m gives {p.particles:,} particles"}[field]
+        raise ParameterError(f"{field}: {why}: about {_duration(p.wall_s)} on this machine, beyond the "
+                             f"{MAX_WALL_HOURS:g} h limit{insist}")
     interval = getattr(params, "snapshot_interval", None)
     if isinstance(interval, (int, float)) and interval > 0:
         gb = params.run_time / interval * p.particles * SNAPSHOT_BYTES / 1e9
@@ -83,17 +99,6 @@ def refuse_absurd(p: Plan, params: Any) -> None:
             raise ParameterError(f"snapshot_interval: {interval:g} s writes {params.run_time / interval:,.0f} "
                                  f"snapshots of {p.particles:,} particles, about {gb:,.0f} GB, beyond the "
                                  f"{MAX_OUTPUT_GB:g} GB limit{insist}")
-    hours = p.wall_s / 3600.0
-    if hours > MAX_WALL_HOURS:
-        opt = params.fluid_options(params.depth_scale)
-        acoustic = params.cfl * opt.h / opt.c_max
-        viscous = params.mu is not None and opt.max_stable_dt(0.0, params.cfl) < 0.5 * acoustic
-        field = "mu" if viscous else ("t_end" if p.steps > 1e7 else "dx")
-        why = {"mu": f"the viscous limit of eq. 18 (mu = {params.mu} Pa s) cuts dt to {p.dt:.3g} s",
-               "t_end": f"{params.run_time:g} s of simulated time is {p.steps:,} steps",
-               "dx": f"dx = {params.dx:g} m gives {p.particles:,} particles"}[field]
-        raise ParameterError(f"{field}: {why}: about {_duration(p.wall_s)} on this machine, beyond the "
-                             f"{MAX_WALL_HOURS:g} h limit{insist}")
 
 
 def _grown_extent(params: Any) -> str:

@@ -84,7 +84,8 @@ class Params(Numerics):
         require(self.snapshot_interval > 0, "snapshot_interval", "must be positive")
         require(0 < self.probe_interval <= 0.01, "probe_interval",
                 f"must be in (0, 0.01] t* (the rms reads the record every 0.01 t*), got {self.probe_interval}")
-        require(self.smoothing > 0, "smoothing", f"must be positive (t*), got {self.smoothing}")
+        require(0 < self.smoothing <= 1, "smoothing", f"must be in (0, 1] t* (the impact's peaks last about 0.5 t*), "
+                f"got {self.smoothing}")
 
     @property
     def tank(self) -> float:

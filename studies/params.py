@@ -76,12 +76,12 @@ def resolve(cls: type, values: dict[str, Any]) -> Any:
             check()
         return params
     except ParameterError as err:
-        raise _named(err, kwargs, cls) from None
+        raise named_error(err, kwargs, cls) from None
     except (ValueError, ZeroDivisionError, OverflowError) as err:  # arithmetic on a value out of any sane range
-        raise _named(err, kwargs, cls) from None
+        raise named_error(err, kwargs, cls) from None
 
 
-def _named(err: Exception, given: dict[str, Any], cls: type) -> ParameterError:
+def named_error(err: Exception, given: dict[str, Any], cls: type) -> ParameterError:
     """``err`` as a ParameterError that names a field: its own where it names one, else the
     given number furthest (in orders of magnitude) from its field's default."""
     text = str(err)

@@ -32,6 +32,19 @@ class RunFolder:
             os.close(self._fd)
             self._fd = None
 
+    def clear(self, remove_folder: bool = False) -> None:
+        """Remove what the run wrote (a refused run leaves the folder as it found it: empty, or
+        not there where ``remove_folder``), then release the lock."""
+        for p in self.folder.iterdir():
+            if p.name != LOCK_NAME:
+                shutil.rmtree(p) if p.is_dir() and not p.is_symlink() else p.unlink()
+        self.release()
+        if remove_folder:
+            try:
+                self.folder.rmdir()
+            except OSError:
+                pass
+
     def __enter__(self) -> "RunFolder":
         return self
 

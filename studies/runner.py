@@ -17,10 +17,11 @@ import h5py
 
 from coupling import RunResult, run_scene, write_summary
 from coupling.checkpoint import CheckpointError, check_picklable, read_checkpoint
+from bodies.fmu_solver import FMUError
 from coupling.output import read_series
 
 from .cost import Plan, plan, record_rate, refuse_absurd
-from .params import ParameterError, resolve
+from .params import ParameterError, named_error, resolve
 from .registry import Study, get_study
 from .run_folder import claim
 
@@ -97,8 +98,16 @@ def run_study(name: str, values: dict[str, Any], folder: Path, progress: bool = 
     ready = prepare(name, values, force)
     if checkpoint_every is not None and not checkpoint_every > 0:
         raise ParameterError(f"checkpoint_every: must be positive (s of simulated time), got {checkpoint_every}")
-    with claim(Path(folder), overwrite=overwrite) as _lock:
-        return _run(ready, Path(folder), progress, checkpoint_every, announce)
+    folder = Path(folder)
+    if str(folder) in ("", "."):
+        raise ParameterError("out: give the run a folder of its own (an empty path is the current folder)")
+    created = not folder.exists()
+    with claim(folder, overwrite=overwrite) as lock:
+        try:
+            return _run(ready, folder, progress, checkpoint_every, announce)
+        except ParameterError:  # refused while building: leave the folder as it was found (empty)
+            lock.clear(remove_folder=created)
+            raise
 
 
 def resume_study(folder: Path, progress: bool = True, checkpoint_every: float | None = None,
@@ -133,7 +142,12 @@ def _run(ready: Prepared, folder: Path, progress: bool, checkpoint_every: float 
     if study.prepare is not None:
         params = study.prepare(params, folder)
     t0 = time.perf_counter()
-    scene = study.build(params)
+    try:
+        scene = study.build(params)
+    except FMUError as err:  # what only loading the library tells (bodies.fmu_solver.check_fmu read the file)
+        raise ParameterError(f"fmu_path: {err}") from None
+    except ValueError as err:  # a check the parameters missed: named by the part that found it
+        raise named_error(err, asdict(params), study.params) from None
     setup_s = time.perf_counter() - t0
     if checkpoint_every is not None:
         try:
@@ -222,9 +236,13 @@ def _saved_run(folder: Path) -> tuple[str, dict]:
     if not isinstance(name, str):
         try:
             name = json.loads((folder / "summary.json").read_text())["study"]
-        except (OSError, ValueError, KeyError):
-            raise ParameterError(f"folder: {path} does not say its study (written before this version)") from None
-    study = get_study(name)
+        except (OSError, ValueError, KeyError, TypeError):
+            raise ParameterError(f"folder: neither run.h5 nor summary.json in {folder} says which study the run "
+                                 f"is (summary.json missing or unreadable, run.h5 older than this version)") from None
+    try:
+        study = get_study(name)
+    except KeyError as err:
+        raise ParameterError(f"folder: {folder}: {err.args[0]}") from None
     names = {fl.name for fl in dataclasses.fields(study.params)}
     return name, {k: v for k, v in saved.items() if k in names}
 
