@@ -35,7 +35,8 @@ class Params(Numerics):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        require(self.depth > 0 and self.width > 0, "depth", "depth and width must be positive")
+        require(self.depth > 0, "depth", f"must be positive (m), got {self.depth}")
+        require(self.width > 0, "width", f"must be positive (m), got {self.width}")
         require(self.width >= 4 * self.dx, "width", f"{self.width} m is fewer than 4 particles wide (dx = {self.dx} m)")
         require(self.dx <= self.depth / 8, "dx", f"{self.dx} m is too coarse for a depth of {self.depth} m (need dx <= d/8)")
         require(self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
