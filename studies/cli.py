@@ -62,6 +62,13 @@ def _parser() -> argparse.ArgumentParser:
     ani.add_argument("--time", type=float, help="with --out FILE.png: the snapshot nearest this time (s; default the last)")
     ani.add_argument("--zmax", type=float, help="top of the view (m; default a little above the highest fluid)")
     ani.add_argument("--quiet", action="store_true", help="no progress line")
+    from . import sweep
+
+    sweep.add_arguments(sub.add_parser("sweep", help="run a study over a grid of parameters on Dask", description=(
+        "Run every combination of the --grid values (or a sweep file's [grid]) as one run folder each under "
+        "--out, on a Dask LocalCluster or the cluster at --scheduler; every point is checked before anything "
+        "runs; rerunning the same command skips the completed points. Writes OUT/sweep.csv (a row per point) "
+        "and, with --plot-y, OUT/sweep.png.")))
     lst = sub.choices["list"]
     lst.add_argument("--params", action="store_true", help="show each study's parameters and defaults")
     exp = sub.add_parser("export-fmu", help="export a rigid-body model as an FMI 2.0 co-simulation FMU",
@@ -166,6 +173,10 @@ def main(argv: list[str] | None = None) -> int:
             summary = report_folder(args.folder)
             print(json.dumps({k: v for k, v in summary.items() if k != "parameters"}, indent=2))
             return 0
+        if args.command == "sweep":
+            from .sweep import cli as sweep_cli
+
+            return sweep_cli(args)
         if args.command == "animate":
             from .animate import animate
 
