@@ -1,4 +1,4 @@
-"""``oceansph``: list the studies, run one, export a body model as an FMU."""
+"""``oceansph``: list the studies, run one (and resume, report, animate it), sweep one on Dask, export a body model as an FMU."""
 from __future__ import annotations
 
 import argparse
