@@ -42,6 +42,7 @@ PAPER_DX = 0.01
 PAPER_DT = 1e-4
 ENVELOPE_START = 0.5  # m from the piston
 ENVELOPE_END_GAP = 0.5  # m before the beach's toe, where shoaling begins
+MAX_ENVELOPE_GAUGES = 1000
 MIN_WAVELENGTH_DX = 20  # particles per wavelength below which a run is refused
 MIN_HEIGHT_DX = 3  # particles per wave height below which a run is refused
 GOOD_HEIGHT_DX = 6  # ... below which it is warned about
@@ -115,7 +116,7 @@ class Params(Numerics):
                 f"{self.depth} m of water (T sqrt(g/d) > 100)")
         self.check_wave()
         require(self.beach_slope > 0, "beach_slope", "must be positive (run 1:beach_slope)")
-        require(self.flat_length > 0, "flat_length", "must be positive")
+        require(0 < self.flat_length <= 1000, "flat_length", f"must be in (0, 1000] m, got {self.flat_length}")
         require(self.envelope_spacing == 0 or self.envelope_spacing >= 2 * self.dx, "envelope_spacing",
                 f"must be 0 (no envelope gauges) or at least 2 dx = {2 * self.dx:g} m (closer gauges read the same "
                 f"particles), got {self.envelope_spacing}")
@@ -205,6 +206,8 @@ class Params(Numerics):
             return []
         end = self.flat_length - ENVELOPE_END_GAP
         count = math.floor((end - ENVELOPE_START) / self.envelope_spacing + 1e-9) + 1
+        require(count <= MAX_ENVELOPE_GAUGES, "envelope_spacing", f"{self.envelope_spacing} m along a flat bed of "
+                f"{self.flat_length} m is {count:,} gauges (at most {MAX_ENVELOPE_GAUGES})")
         return [round(ENVELOPE_START + n * self.envelope_spacing, 9) for n in range(max(count, 0))]
 
     @property

@@ -1,6 +1,9 @@
 """Property-based: random parameter sets and random scene files thrown at every study and at
 the command line give either a clean refusal naming a field or a valid build, never another
-exception (issue 12)."""
+exception (issue 12).  The draws are derandomized so that CI runs the same ones every time
+(a 300-400-draw random run of each, `max_examples` raised, is how the gaps were found; one,
+a flat bed of 1e300 m whose envelope gauges were listed one by one, took 24 GB before it was
+bounded)."""
 from __future__ import annotations
 
 import dataclasses
@@ -60,7 +63,7 @@ def _names_a_field(err: ParameterError, fields: set[str]) -> bool:
 
 
 @pytest.mark.parametrize("name", sorted(STUDIES))
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data())
 def test_random_parameters_refused_by_name_or_built(name, data):
     values = data.draw(_draws(name))
@@ -81,7 +84,8 @@ _toml_value = st.one_of(st.integers(-5, 5), st.floats(allow_nan=False), st.boole
                         st.lists(st.integers(0, 3), max_size=3))
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=60, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(study=st.sampled_from(sorted(STUDIES) + ["nope"]),
        body=st.dictionaries(st.sampled_from(["dx", "alpha", "t_end", "H", "depth", "kernel", "delta", "mu", "g",
                                              "bogus", "wall_shear", "cfl"]), _toml_value, max_size=4),
@@ -111,7 +115,7 @@ def _toml(v: object) -> str:
     return repr(v)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True)
 @given(argv=st.lists(st.sampled_from(["run", "report", "resume", "list", "--params", "dam_break", "wave_tank",
                                       "--dx", "-1", "0", "nan", "--set", "dx=0", "alpha=x", "--t-end", "1e9",
                                       "--quick", "--dry-run", "--force", "/nonexistent", "--checkpoint-every"]),
