@@ -11,7 +11,7 @@ from pathlib import Path
 from .params import ParameterError
 
 LOCK_NAME = "run.lock"
-RUN_MARKERS = ("run.h5", "summary.json", "run.xdmf", "probes.csv", LOCK_NAME)
+RUN_MARKERS = ("run.h5", "summary.json", "run.xdmf", "probes.csv")
 
 
 class RunFolder:
@@ -83,7 +83,7 @@ def claim(folder: Path, overwrite: bool = False, resume: bool = False) -> RunFol
     try:
         others = [p.name for p in folder.iterdir() if p.name != LOCK_NAME]
         if not resume and others:
-            if not holds_run(folder) or not any((folder / n).exists() for n in RUN_MARKERS if n != LOCK_NAME):
+            if not holds_run(folder):
                 raise ParameterError(f"out: {folder} is not empty and holds no run ({', '.join(sorted(others)[:3])}"
                                      f"{', ...' if len(others) > 3 else ''}); choose an empty or new folder")
             if not overwrite:

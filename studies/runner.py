@@ -49,15 +49,7 @@ def prepare(name: str, values: dict[str, Any], force: bool = False) -> Prepared:
     estimate = plan(name, params)
     if not force:
         refuse_absurd(estimate, params)
-    return Prepared(study, params, estimate, _unique(str(w.message) for w in caught))
-
-
-def _unique(messages) -> list[str]:
-    out: list[str] = []
-    for m in messages:
-        if m not in out:
-            out.append(m)
-    return out
+    return Prepared(study, params, estimate, list(dict.fromkeys(str(w.message) for w in caught)))
 
 
 class StopRequest:
