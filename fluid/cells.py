@@ -86,10 +86,10 @@ def cell_of_point(x, z, x0, z0, size, ncx, ncz):
     return ix + iz * ncx
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, parallel=True)
 def gather_rows(src, order, dst):
-    """dst[k] = src[order[k]] for a 1D or 2D array of any dtype (serial: memory-bound)."""
-    for k in range(order.shape[0]):
+    """dst[k] = src[order[k]] for a 1D or 2D array of any dtype."""
+    for k in nb.prange(order.shape[0]):
         dst[k] = src[order[k]]
 
 

@@ -12,7 +12,12 @@ A domain may be periodic in x (``period``, m): separations then take the
 minimum image.  Neighbours come from Verlet lists (Verlet 1967) built from the cell lists
 (cells.py) with a skin: ff (fluid -> fluid), fs (fluid -> solid) and sf
 (solid -> fluid), each a (n, max) index array with counts.  A pair in a list
-may have left the kernel support; every pass checks r < 2h.
+may lie beyond the kernel support (the skin reaches 2.2 h): the kernels are exactly 0
+there (kernels.py), so the passes sum every entry without testing r < 2h, and the
+artificial viscosity's "approaching pairs only" is min(u_ij . r_ij, 0).  Both were
+branches whose outcome changes from pair to pair; mispredicted, they cost more than the
+arithmetic they skipped (benchmarks/results/branchless.md).  1/h and 1/m_i are taken once
+per particle.
 """
 from __future__ import annotations
 
@@ -78,10 +83,11 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
                         continue
                     dx = _wrap(xi - bpos[j, 0], period)
                     dz = zi - bpos[j, 1]
-                    if dx * dx + dz * dz < r2max:
-                        if c < maxn:
-                            nbr[i, c] = j
-                        c += 1
+                    # branchless append: j is written at c, which moves on only if j is within
+                    # the radius (about a third of the candidates: a branch would be mispredicted)
+                    if c < maxn:
+                        nbr[i, c] = j
+                    c += dx * dx + dz * dz < r2max
         count[i] = c
     m = 0
     for i in range(apos.shape[0]):
@@ -114,7 +120,7 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
     sees a full neighbourhood (Antuono et al. 2012, Comput. Phys. Commun. 183, 2570, eq. 8;
     the walls' share as in Antuono et al. 2010's delta-SPH with ghost particles).  det A = 1
     in a full neighbourhood; where det A < DET_MIN (a free surface) the gradient is zero."""
-    supp2 = 4.0 * h * h
+    inv_h = 1.0 / h
     for i in nb.prange(fpos.shape[0]):
         xi = fpos[i, 0]
         zi = fpos[i, 1]
@@ -131,9 +137,7 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) / h, h, cubic) * fvol[j], frho[j] - frho[i])
+            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) * inv_h, h, cubic) * fvol[j], frho[j] - frho[i])
             gx += t[0]
             gz += t[1]
             a11 -= t[2]
@@ -145,9 +149,7 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) / h, h, cubic) * svol[j], wrho[j, fphase[i]] - frho[i])
+            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) * inv_h, h, cubic) * svol[j], wrho[j, fphase[i]] - frho[i])
             gx += t[0]
             gz += t[1]
             a11 -= t[2]
@@ -181,7 +183,7 @@ def continuity_pass(
     subtracts (<grad rho>^L_i + <grad rho>^L_j) . grad_i W_ij.
     ``delta`` None: no diffusion.  Solid j move with their own (prescribed) velocity.
     """
-    supp2 = 4.0 * h * h
+    inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     for i in nb.prange(fpos.shape[0]):
         xi = fpos[i, 0]
@@ -196,9 +198,7 @@ def continuity_pass(
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic)
+            f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             vj = fvol[j]
             div += vj * f * ((ui - fvel[j, 0]) * dx + (wi - fvel[j, 1]) * dz)
             if delta is not None:
@@ -213,9 +213,7 @@ def continuity_pass(
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic)
+            f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             div += svol[j] * f * ((ui - svel[j, 0]) * dx + (wi - svel[j, 1]) * dz)
         d = rhoi * div
         if delta is not None:
@@ -262,7 +260,7 @@ def wall_pass(
     particle gets p = P_b, rho = rho0 (no particle of it is within reach to read them).
     ``srho_out``, ``sp_out`` and ``smass_out`` (what the output shows) take the state of the
     phase with the larger kernel sum."""
-    supp2 = 4.0 * h * h
+    inv_h = 1.0 / h
     for k in nb.prange(spos.shape[0]):
         xw = spos[k, 0]
         zw = spos[k, 1]
@@ -281,9 +279,7 @@ def wall_pass(
             dx = _wrap(xw - fpos[j, 0], period)
             dz = zw - fpos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            w = kernel_w(np.sqrt(r2) / h, h, cubic)
+            w = kernel_w(np.sqrt(r2) * inv_h, h, cubic)
             pw = (fp[j] + frho[j] * (ex * dx + ez * dz)) * w
             if two_phase is not None and fphase[j] != 0:
                 sw1 += w
@@ -335,7 +331,7 @@ def momentum_pass(
     sliding particle, which slows a surge front and stops a run-up jet (issue 11).
     ``alpha`` None: no artificial viscosity; ``mu_t`` None: no laminar viscosity.
     """
-    supp2 = 4.0 * h * h
+    inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     for i in nb.prange(fpos.shape[0]):
         xi = fpos[i, 0]
@@ -343,7 +339,7 @@ def momentum_pass(
         ui = fvel[i, 0]
         wi = fvel[i, 1]
         rhoi = frho[i]
-        mi = fmass[i]
+        inv_mi = 1.0 / fmass[i]
         pvi = fpvol2[i]
         phi = fphase[i]
         ci = c0_t[phi]
@@ -354,17 +350,15 @@ def momentum_pass(
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic)
-            s = -(pvi + fpvol2[j]) / mi
+            f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
+            s = -(pvi + fpvol2[j]) * inv_mi
             uij = ui - fvel[j, 0]
             wij = wi - fvel[j, 1]
             if alpha is not None:
-                ur = uij * dx + wij * dz
-                if ur < 0.0:
-                    mu_ij = h * ur / (r2 + eta2)
-                    s += fmass[j] * alpha * 0.5 * (ci + c0_t[fphase[j]]) * mu_ij / (0.5 * (rhoi + frho[j]))
+                # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
+                # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
+                ur = min(uij * dx + wij * dz, 0.0)
+                s += fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
             ax += s * f * dx
             az += s * f * dz
             if mu_t is not None:
@@ -376,10 +370,8 @@ def momentum_pass(
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic)
-            s = -(pvi + wpvol2[j, phi]) / mi
+            f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
+            s = -(pvi + wpvol2[j, phi]) * inv_mi
             ax += s * f * dx
             az += s * f * dz
             if mu_t is not None and wall_lam is not None:
@@ -400,7 +392,7 @@ def fused_pass(
     continuity rate of continuity_pass and the acceleration of momentum_pass, term for
     term the same, evaluated at the same positions and velocities, so that each pair's
     distance and kernel gradient are computed once instead of twice."""
-    supp2 = 4.0 * h * h
+    inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     for i in nb.prange(fpos.shape[0]):
         xi = fpos[i, 0]
@@ -408,7 +400,7 @@ def fused_pass(
         ui = fvel[i, 0]
         wi = fvel[i, 1]
         rhoi = frho[i]
-        mi = fmass[i]
+        inv_mi = 1.0 / fmass[i]
         pvi = fpvol2[i]
         phi = fphase[i]
         ci = c0_t[phi]
@@ -421,9 +413,7 @@ def fused_pass(
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic)
+            f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             uij = ui - fvel[j, 0]
             wij = wi - fvel[j, 1]
             vj = fvol[j]
@@ -434,12 +424,12 @@ def fused_pass(
                     if rho_grad is not None:
                         psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
                     diff += psi * vj
-            s = -(pvi + fpvol2[j]) / mi
+            s = -(pvi + fpvol2[j]) * inv_mi
             if alpha is not None:
-                ur = uij * dx + wij * dz
-                if ur < 0.0:
-                    mu_ij = h * ur / (r2 + eta2)
-                    s += fmass[j] * alpha * 0.5 * (ci + c0_t[fphase[j]]) * mu_ij / (0.5 * (rhoi + frho[j]))
+                # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
+                # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
+                ur = min(uij * dx + wij * dz, 0.0)
+                s += fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
             ax += s * f * dx
             az += s * f * dz
             if mu_t is not None:
@@ -451,11 +441,9 @@ def fused_pass(
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic)
+            f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             div += svol[j] * f * ((ui - svel[j, 0]) * dx + (wi - svel[j, 1]) * dz)
-            s = -(pvi + wpvol2[j, phi]) / mi
+            s = -(pvi + wpvol2[j, phi]) * inv_mi
             ax += s * f * dx
             az += s * f * dz
             if mu_t is not None and wall_lam is not None:
@@ -477,7 +465,7 @@ def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubi
     (1 + 0.2 (W_ij / W(dx))^4) grad_i W_ij V_j over fluid and solid neighbours (a wall fills
     the support as fluid would: no drift towards it), A = ``coeff``.  Buffer particles are not
     shifted.  Into shift_out (m); the caller moves the particles."""
-    supp2 = 4.0 * h * h
+    inv_h = 1.0 / h
     for i in nb.prange(fpos.shape[0]):
         shift_out[i, 0] = 0.0
         shift_out[i, 1] = 0.0
@@ -492,9 +480,7 @@ def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubi
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            q = np.sqrt(r2) / h
+            q = np.sqrt(r2) * inv_h
             t = kernel_w(q, h, cubic) / w_dx
             t2 = t * t
             s = (1.0 + 0.2 * t2 * t2) * kernel_f(q, h, cubic) * fvol[j]
@@ -505,9 +491,7 @@ def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubi
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            q = np.sqrt(r2) / h
+            q = np.sqrt(r2) * inv_h
             t = kernel_w(q, h, cubic) / w_dx
             t2 = t * t
             s = (1.0 + 0.2 * t2 * t2) * kernel_f(q, h, cubic) * svol[j]
@@ -526,7 +510,7 @@ def solid_force_pass(
 ):
     """Force (N/m) of the fluid on each solid particle of a group (group >= 0): minus the
     solid's pair terms in momentum_pass, so that action equals reaction exactly."""
-    supp2 = 4.0 * h * h
+    inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     for k in nb.prange(spos.shape[0]):
         force_out[k, 0] = 0.0
@@ -542,9 +526,7 @@ def solid_force_pass(
             dx = _wrap(fpos[i, 0] - xw, period)  # r_iw
             dz = fpos[i, 1] - zw
             r2 = dx * dx + dz * dz
-            if r2 >= supp2:
-                continue
-            f = kernel_f(np.sqrt(r2) / h, h, cubic)
+            f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             mi = fmass[i]
             ph = fphase[i]
             s = fpvol2[i] + wpvol2[k, ph]  # = -m_i * (pressure coefficient of a_i)

@@ -8,6 +8,13 @@ References: Wendland (1995), Adv. Comput. Math. 4, 389-396; the 2D
 normalisation 7/(4 pi h^2) of Dehnen & Aly (2012), MNRAS 425, 1068.
 Cubic spline: Monaghan & Lattanzio (1985), A&A 149, 135, 2D constant
 10/(7 pi h^2).
+
+Both are exactly zero beyond the support, so a pass may sum over every entry of a Verlet
+list (whose skin holds pairs out to 2.2 h) without testing r < 2h: the pair adds an exact
+0.  Wendland C2 does it without a branch (max(1 - q/2, 0)); an unpredictable branch per
+pair was the largest single cost of the passes (a mispredicted ``r < 2h`` test and the
+artificial viscosity's ``u_ij . r_ij < 0`` made the momentum pass 1.8 times slower,
+benchmarks/results/branchless.md).
 """
 from __future__ import annotations
 
@@ -24,19 +31,16 @@ _CUBIC_2D = 10.0 / (7.0 * math.pi)
 
 @nb.njit(cache=True, inline="always")
 def wendland_w(q: float, h: float) -> float:
-    """Wendland C2: W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1) for q < 2."""
-    if q >= 2.0:
-        return 0.0
-    t = 1.0 - 0.5 * q
+    """Wendland C2: W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1) for q < 2, exactly 0 beyond
+    (through max(1 - q/2, 0), without a branch: see the module's note)."""
+    t = max(1.0 - 0.5 * q, 0.0)
     return _WENDLAND_2D / (h * h) * t * t * t * t * (2.0 * q + 1.0)
 
 
 @nb.njit(cache=True, inline="always")
 def wendland_f(q: float, h: float) -> float:
-    """(dW/dr)/r for Wendland C2: -5 * 7/(4 pi h^4) (1 - q/2)^3."""
-    if q >= 2.0:
-        return 0.0
-    t = 1.0 - 0.5 * q
+    """(dW/dr)/r for Wendland C2: -5 * 7/(4 pi h^4) (1 - q/2)^3, exactly 0 for q >= 2 (no branch)."""
+    t = max(1.0 - 0.5 * q, 0.0)
     return -5.0 * _WENDLAND_2D / (h * h * h * h) * t * t * t
 
 

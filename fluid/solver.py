@@ -195,7 +195,10 @@ class Neighbourhood:
     def rebuild(self, fluid: ParticleSet, solid: ParticleSet) -> tuple[str, int] | None:
         """Re-sort both sets and rebuild the lists; (set name, index) of a particle outside the grid, or None."""
         self.resize_fluid(fluid.n)
-        for name, cells, ps in (("fluid", self.fcells, fluid), ("solid", self.scells, solid)):
+        sets = [("fluid", self.fcells, fluid)]
+        if self.n_builds == 0 or self.solid_disp2 > 0.0:  # a still solid set stays sorted (a stable sort)
+            sets.append(("solid", self.scells, solid))
+        for name, cells, ps in sets:
             if ps.n and self.period is not None:
                 wrap_positions(ps.pos, self.x_lo, self.period)
             if ps.n:

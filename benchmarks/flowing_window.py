@@ -1,0 +1,184 @@
+"""Throughput of the fluid engine in the dam break's flowing window, per pass.
+
+    python benchmarks/flowing_window.py prepare --dx 0.0023          # once: run to t* = 2, save the state
+    python benchmarks/flowing_window.py time --dx 0.0023 --steps 300 [--repeats 3] [--set key=value ...]
+
+``prepare`` runs the dam break (the paper's lidded tank, 1.6 x 0.6 m, as the PySPH peer's)
+from rest to t sqrt(g/H) = 2, where the front has reached the right wall and the water
+flows everywhere, and pickles the fluid's state (fluid.state) beside its parameters in
+benchmarks/.states/ (git-ignored).  ``time`` rebuilds the same scene, restores that state
+(bit-exact, tests/test_state.py) and times ``--steps`` steps in a fresh process per repeat,
+so nobody waits for the water to start moving and every repeat times the same window.  It
+reports, per repeat and as median and spread: particle-steps per second with the walls
+counted and fluid-only, the cost per particle-step, the neighbour-list rebuilds and how
+often they come, and each pass's share of the step (timed by wrapping the solver's pass
+methods; "integrator" is what is left: kicks, drifts, EOS and the guard).
+
+Numerics fields that change the engine (``--set delta_form=antuono``, ``--set skin=0.2``
+through FluidOptions, ``--set scheme=one_pass``) are applied on top of the saved scene; the
+state is the same, so options are compared on the same window.  Run it on a quiet machine.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pickle
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+STATES = HERE / ".states"
+TANK = {"tank_length": 1.6, "tank_height": 0.6}  # the paper's lidded tank (the PySPH peer's)
+TSTAR = 2.0
+
+
+def state_path(dx: float) -> Path:
+    return STATES / f"dam_break_dx{dx:g}_tstar{TSTAR:g}.pkl"
+
+
+def prepare(dx: float) -> Path:
+    """Run the dam break at dx (m) to t* = 2 and save its state; returns the file."""
+    sys.path.insert(0, str(ROOT))
+    import numpy as np
+
+    from studies.dam_break import Params, build
+
+    p = Params(dx=dx, **TANK)
+    scene = build(p)
+    solver = scene.solver
+    t_end = TSTAR * np.sqrt(p.H / p.g)
+    n = 0
+    while solver.t < t_end:
+        solver.step(scene.dt)
+        n += 1
+        if n % 1000 == 0:
+            print(f"  t = {solver.t:.4f} / {t_end:.4f} s", flush=True)
+    STATES.mkdir(exist_ok=True)
+    (STATES / ".gitignore").write_text("*\n")
+    path = state_path(dx)
+    with open(path, "wb") as f:
+        pickle.dump({"dx": dx, "tank": TANK, "t": solver.t, "steps": n, "state": solver.save_state()}, f,
+                    protocol=pickle.HIGHEST_PROTOCOL)
+    return path
+
+
+CASE = r'''
+import json, pickle, sys, time
+sys.path.insert(0, {root!r})
+from dataclasses import replace
+from studies.dam_break import Params, build
+from fluid.options import FluidOptions
+saved = pickle.load(open({path!r}, "rb"))
+sets = json.loads({sets!r})
+engine = {{k: v for k, v in sets.items() if k in FluidOptions.__dataclass_fields__}}
+study = {{k: v for k, v in sets.items() if k not in engine}}
+p = Params(dx=saved["dx"], **saved["tank"], **study)
+scene = build(p)
+solver = scene.solver
+solver.restore_state(saved["state"])
+# a fresh solver on the restored particles, with the engine options asked for (every case
+# alike: its lists are built at the window's start, so a skin or scheme change fits)
+from fluid.solver import FluidSolver
+solver = FluidSolver(solver.fluid, solver.solid, replace(solver.opt, **engine), solver.domain_lo, solver.domain_hi)
+solver.t = saved["t"]
+times = {{}}
+def timed(name, fn):
+    def run(*a, **k):
+        t0 = time.perf_counter()
+        out = fn(*a, **k)
+        times[name] = times.get(name, 0.0) + time.perf_counter() - t0
+        return out
+    return run
+for name in ("_continuity", "_walls", "_momentum", "_fused", "_forces", "_rebuild", "_buffers"):
+    setattr(solver, name, timed(name.strip("_"), getattr(solver, name)))
+for _ in range(5):  # compile and warm
+    solver.step(scene.dt)
+times.clear()
+b0 = solver.nbh.n_builds
+t0 = time.perf_counter()
+for _ in range({steps}):
+    solver.step(scene.dt)
+wall = time.perf_counter() - t0
+n, nf = solver.n_particles, solver.fluid.n
+times["integrator"] = wall - sum(times.values())
+print(json.dumps({{"n_particles": n, "n_fluid": nf, "steps": {steps}, "wall_s": wall, "t0": saved["t"],
+                  "rebuilds": solver.nbh.n_builds - b0, "pass_s": times}}))
+'''
+
+
+def time_window(dx: float, steps: int, sets: dict) -> dict:
+    """One repeat in a fresh process; the JSON row it prints."""
+    code = CASE.format(root=str(ROOT), path=str(state_path(dx)), sets=json.dumps(sets), steps=steps)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise SystemExit(f"repeat failed:\n{out.stderr[-2000:]}")
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def summarise(rows: list[dict]) -> dict:
+    """Median and spread (min-max) of the repeats' rates, and the median pass shares."""
+    rate = [r["n_particles"] * r["steps"] / r["wall_s"] for r in rows]
+    rate_f = [r["n_fluid"] * r["steps"] / r["wall_s"] for r in rows]
+    shares = {k: statistics.median(r["pass_s"].get(k, 0.0) / r["wall_s"] for r in rows)
+              for k in rows[0]["pass_s"]}
+    r0 = rows[0]
+    return {"n_particles": r0["n_particles"], "n_fluid": r0["n_fluid"], "steps": r0["steps"],
+            "rate_median": statistics.median(rate), "rate_min": min(rate), "rate_max": max(rate),
+            "rate_fluid_median": statistics.median(rate_f),
+            "ns_per_particle_step": 1e9 / statistics.median(rate),
+            "steps_per_rebuild": r0["steps"] / max(r0["rebuilds"], 1), "pass_share": shares}
+
+
+def parse_sets(items: list[str]) -> dict:
+    out = {}
+    for item in items:
+        key, _, value = item.partition("=")
+        try:
+            out[key] = json.loads(value)
+        except ValueError:
+            out[key] = value
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("what", choices=("prepare", "time"))
+    ap.add_argument("--dx", type=float, required=True, help="particle spacing (m): 0.0045 / 0.0023 / 0.00115 give "
+                    "about 10k / 40k / 160k particles")
+    ap.add_argument("--steps", type=int, default=300, help="steps timed per repeat")
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a study parameter or a FluidOptions field, applied on the saved state")
+    ap.add_argument("--json", type=Path, help="append the summary as one JSON line to this file")
+    args = ap.parse_args()
+    if args.what == "prepare":
+        print(f"saved {prepare(args.dx)}")
+        return 0
+    if not state_path(args.dx).is_file():
+        raise SystemExit(f"no saved state for dx = {args.dx}: run `{sys.argv[0]} prepare --dx {args.dx}` first")
+    sets = parse_sets(args.set)
+    import numba
+
+    print(f"numba threads {numba.config.NUMBA_NUM_THREADS}, OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', '-')}, "
+          f"set {sets or '-'}")
+    rows = [time_window(args.dx, args.steps, sets) for _ in range(args.repeats)]
+    s = summarise(rows)
+    print(f"N = {s['n_particles']:,} ({s['n_fluid']:,} fluid), {s['steps']} steps from t* = {TSTAR:g}: "
+          f"{s['rate_median'] / 1e6:.2f} M particle-steps/s (spread {s['rate_min'] / 1e6:.2f}-{s['rate_max'] / 1e6:.2f}), "
+          f"fluid only {s['rate_fluid_median'] / 1e6:.2f} M, {s['ns_per_particle_step']:.0f} ns per particle-step, "
+          f"a rebuild every {s['steps_per_rebuild']:.1f} steps")
+    for k, v in sorted(s["pass_share"].items(), key=lambda kv: -kv[1]):
+        if v > 0:
+            print(f"  {k:12s} {100 * v:5.1f} %")
+    if args.json:
+        with open(args.json, "a") as f:
+            f.write(json.dumps({"dx": args.dx, "set": sets} | s) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
