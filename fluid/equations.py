@@ -28,6 +28,12 @@ from .eos import tait_density
 from .kernels import kernel_f, kernel_w
 
 
+# Floating-point freedoms of the pair sums: reassociation and fused multiply-adds let LLVM
+# vectorise a particle's loop over its list (gathers), 'arcp' lets it multiply by a
+# reciprocal.  Not 'nnan'/'ninf': a NaN still propagates to the guard.  The sums then differ
+# from the loop's written order at the rounding level (relative 1e-13); a run stays
+# deterministic (each particle's sum is one thread's) and a restored step bit-exact.
+PAIR_MATH = {"reassoc", "contract", "arcp"}
 DET_MIN = 0.5  # det of the renormalisation matrix below which a neighbourhood counts as truncated
 
 
@@ -112,7 +118,7 @@ def _gradient_terms(dx, dz, fv, d):
     return d * wx, d * wz, dx * wx, dx * wz, dz * wx, dz * wz
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, fs, fsn, h, cubic, period, grad_out):
     """Renormalised density gradient <grad rho>^L_i = sum (rho_j - rho_i) L_i grad_i W_ij V_j,
     L_i = (sum r_ji (x) grad_i W_ij V_j)^-1, over fluid j of the same phase and solid j with
@@ -168,7 +174,7 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             grad_out[i, 1] = 0.0
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def continuity_pass(
     fpos, fvel, frho, fvol, fphase, ff, ffn,
     spos, svel, svol, fs, fsn,
@@ -240,7 +246,7 @@ def _wall_state(k, ph, sw, sp, su, sv, svel, svol, rho0_t, b_t, gamma_t, pb_t, w
     wpvol2_out[k, ph] = p * svol[k] * svol[k]
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def wall_pass(
     spos, svel, sacc, sphase, svol, sf, sfn,
     fpos, fvel, frho, fp, fphase,
@@ -304,7 +310,7 @@ def wall_pass(
         smass_out[k] = wmass_out[k, shown]
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def momentum_pass(
     fpos, fvel, frho, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, wghost, wrho, wpvol2, wmass, fs, fsn,
@@ -382,7 +388,7 @@ def momentum_pass(
         acc_out[i, 1] = az + gz
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def fused_pass(
     fpos, fvel, frho, fvol, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, svol, wghost, wrho, wpvol2, wmass, fs, fsn,
@@ -458,7 +464,7 @@ def fused_pass(
         acc_out[i, 1] = az + gz
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubic, w_dx, coeff, dt, period, shift_out):
     """Particle shifting of Lind et al. (2012), J. Comput. Phys. 231, 1499, eqs. 7-8 with the
     tensile term of Monaghan (2000): dr_i = -A h |u_i| dt grad C_i, grad C_i = sum_j
@@ -502,7 +508,7 @@ def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubi
         shift_out[i, 1] = -d * gz
 
 
-@nb.njit(cache=True, parallel=True)
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def solid_force_pass(
     spos, svel, wghost, wrho, wpvol2, wmass, sgroup, sf, sfn,
     fpos, fvel, frho, fpvol2, fmass, fphase,
