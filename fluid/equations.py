@@ -59,11 +59,45 @@ def _wrap(dx, period):
 
 
 @nb.njit(cache=True, parallel=True)
-def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, nbr, count):
+def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, nbr, count):
     """nbr[i, :count[i]] = the particles j of set B within ``radius`` of particle i of
-    set A (j != i when ``same`` is given), gathered from the 3 x 3 cells around i's cell
-    (the columns wrap when ``period`` is given).  Returns the largest count; a count
-    above nbr.shape[1] means the list overflowed."""
+    set A (j != i when ``same`` is given), gathered from the 3 x 3 cells around i's cell:
+    the three cells of a row are one contiguous range of the sorted set B.  Returns the
+    largest count; a count above nbr.shape[1] means the list overflowed.
+
+    The append is branchless: j is written at the count, which moves on by the comparison
+    (about a third of the candidates are accepted, so a branch would be mispredicted)."""
+    r2max = radius * radius
+    maxn = nbr.shape[1]
+    for i in nb.prange(apos.shape[0]):
+        xi = apos[i, 0]
+        zi = apos[i, 1]
+        cx = acell[i] % ncx
+        cz = acell[i] // ncx
+        c0 = max(cx - 1, 0)
+        c1 = min(cx + 1, ncx - 1) + 1
+        c = 0
+        for rz in range(max(cz - 1, 0), min(cz + 2, ncz)):
+            for j in range(bstart[rz * ncx + c0], bstart[rz * ncx + c1]):
+                if same is not None and j == i:
+                    continue
+                dx = xi - bpos[j, 0]
+                dz = zi - bpos[j, 1]
+                if c < maxn:
+                    nbr[i, c] = j
+                c += dx * dx + dz * dz < r2max
+        count[i] = c
+    m = 0
+    for i in range(apos.shape[0]):
+        if count[i] > m:
+            m = count[i]
+    return m
+
+
+@nb.njit(cache=True, parallel=True)
+def build_neighbour_list_periodic(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, nbr, count):
+    """build_neighbour_list in a domain periodic in x with the given period (m): the
+    columns of cells wrap, so each of the 3 x 3 cells is scanned apart."""
     r2max = radius * radius
     maxn = nbr.shape[1]
     for i in nb.prange(apos.shape[0]):
@@ -77,20 +111,12 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
             if rz < 0 or rz >= ncz:
                 continue
             for dxc in range(-1, 2):
-                col = cx + dxc
-                if period is None:
-                    if col < 0 or col >= ncx:
-                        continue
-                else:
-                    col = (col + ncx) % ncx
-                cell = rz * ncx + col
+                cell = rz * ncx + (cx + dxc + ncx) % ncx
                 for j in range(bstart[cell], bstart[cell + 1]):
                     if same is not None and j == i:
                         continue
                     dx = _wrap(xi - bpos[j, 0], period)
                     dz = zi - bpos[j, 1]
-                    # branchless append: j is written at c, which moves on only if j is within
-                    # the radius (about a third of the candidates: a branch would be mispredicted)
                     if c < maxn:
                         nbr[i, c] = j
                     c += dx * dx + dz * dz < r2max

@@ -19,6 +19,7 @@ from .cells import CellGrid, bin_and_sort, gather_rows, max_displacement_sq
 from .eos import phase_tables, pressure_from_density
 from .equations import (
     build_neighbour_list,
+    build_neighbour_list_periodic,
     continuity_pass,
     density_gradient_pass,
     fused_pass,
@@ -146,8 +147,12 @@ class NeighbourList:
         flag = 1 if same else None
         self.resize(a.n)
         while True:
-            m = build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag, period,
-                                     self.index, self.count)
+            if period is None:
+                m = build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag,
+                                         self.index, self.count)
+            else:
+                m = build_neighbour_list_periodic(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius,
+                                                  flag, period, self.index, self.count)
             if m <= self.index.shape[1]:
                 return
             self.resize(a.n, int(m * 1.25) + 4)
