@@ -2,6 +2,8 @@
 
     python benchmarks/flowing_window.py prepare --dx 0.0023          # once: run to t* = 2, save the state
     python benchmarks/flowing_window.py time --dx 0.0023 --steps 300 [--repeats 3] [--set key=value ...]
+    python benchmarks/flowing_window.py compare --dx 0.0023 --steps 300 [--peer-scheme wcsph]   # against PySPH
+    python benchmarks/flowing_window.py memory --dx 0.0023          # bytes per particle, array by array
 
 ``prepare`` runs the dam break (the paper's lidded tank, 1.6 x 0.6 m, as the PySPH peer's)
 from rest to t sqrt(g/H) = 2, where the front has reached the right wall and the water
@@ -105,8 +107,15 @@ for _ in range({steps}):
 wall = time.perf_counter() - t0
 n, nf = solver.n_particles, solver.fluid.n
 times["integrator"] = wall - sum(times.values())
+import numpy as np
+def within(lst, a, b):  # pairs of the list inside the kernel support 2h
+    k = np.arange(lst.index.shape[1])[None, :] < lst.count[:, None]
+    d = a[:, None, :] - b[lst.index]
+    return int(((np.einsum("ijk,ijk->ij", d, d) < (2 * solver.opt.h) ** 2) & k).sum())
+nbrs = (within(solver.nbh.ff, solver.fluid.pos, solver.fluid.pos)
+        + within(solver.nbh.fs, solver.fluid.pos, solver.solid.pos)) / nf
 print(json.dumps({{"n_particles": n, "n_fluid": nf, "steps": {steps}, "wall_s": wall, "t0": saved["t"],
-                  "rebuilds": solver.nbh.n_builds - b0, "pass_s": times}}))
+                  "rebuilds": solver.nbh.n_builds - b0, "pass_s": times, "neighbours_per_fluid_particle": nbrs}}))
 '''
 
 
@@ -133,6 +142,76 @@ def summarise(rows: list[dict]) -> dict:
             "steps_per_rebuild": r0["steps"] / max(r0["rebuilds"], 1), "pass_share": shares}
 
 
+def compare(dx: float, steps: int, repeats: int, sets: dict, scheme: str) -> dict:
+    """Alternate oceansph (a fresh process per repeat, from the saved state) and PySPH (one
+    process stepped to the same t* and timed on consecutive windows): ``repeats`` of each."""
+    import pickle
+
+    with open(state_path(dx), "rb") as f:
+        t0 = pickle.load(f)["t"]
+    peer = HERE / ".pysph-venv" / "bin" / "python"
+    if not peer.exists():
+        raise SystemExit("PySPH is not installed: run `bash benchmarks/setup_pysph.sh` first")
+    env = dict(os.environ, OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "passive"))
+    threads = os.environ.get("NUMBA_NUM_THREADS", str(os.cpu_count()))
+    proc = subprocess.Popen([str(peer), str(HERE / "pysph_peer.py"), "--dx", str(dx), "--steps", str(steps),
+                             "--scheme", scheme, "--threads", threads, "--hdx", "1.5", "--kernel", "wendland",
+                             "--t-start", str(t0), "--serve"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True, env=env)
+    if proc.stdout.readline().strip() != "ready":
+        raise SystemExit("PySPH did not reach the window")
+    ours, theirs = [], []
+    try:
+        for _ in range(repeats):
+            ours.append(time_window(dx, steps, sets))
+            proc.stdin.write("go\n")
+            proc.stdin.flush()
+            theirs.append(json.loads(proc.stdout.readline()))
+    finally:
+        proc.stdin.close()
+        proc.wait()
+    return {"ours": ours, "pysph": theirs}
+
+
+MEMORY = r'''
+import json, pickle, resource, sys
+sys.path.insert(0, {root!r})
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+from studies.dam_break import Params, build
+saved = pickle.load(open({path!r}, "rb"))
+scene = build(Params(dx=saved["dx"], **saved["tank"]))
+s = scene.solver
+s.restore_state(saved["state"])
+for _ in range(20):
+    s.step(scene.dt)
+rows = {{}}
+for set_name, ps in (("fluid", s.fluid), ("solid", s.solid)):
+    for k in ps.array_names():
+        rows[f"{{set_name}}.{{k}}"] = getattr(ps, k).nbytes
+    for k, a in ps._scratch.items():
+        rows[f"{{set_name}}.{{k}} (sort buffer)"] = a.nbytes
+nbh = s.nbh
+for nm in ("ff", "fs", "sf"):
+    lst = getattr(nbh, nm)
+    rows[f"{{nm}} list ({{lst._index.shape[1]}} wide, mean {{lst.count.mean():.1f}})"] = lst._index.nbytes + lst._count.nbytes
+for nm in ("fcells", "scells"):
+    c = getattr(nbh, nm)
+    rows[f"{{nm}}"] = sum(getattr(c, k).nbytes for k in ("start", "_cell", "_cell_of", "_order", "_fill"))
+rows["fref, sref"] = nbh._fref.nbytes + nbh.sref.nbytes
+for k in ("wall_rho", "wall_p", "wall_mass", "wall_pvol2", "wall_ghost", "solid_force"):
+    rows[k] = getattr(s, k).nbytes
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({{"n_particles": s.n_particles, "arrays": rows, "peak_rss_kb": peak, "rss_before_kb": base}}))
+'''
+
+
+def memory(dx: float) -> dict:
+    """Bytes of every per-particle array of the engine after 20 flowing steps, and the peak RSS."""
+    code = MEMORY.format(root=str(ROOT), path=str(state_path(dx)))
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
 def parse_sets(items: list[str]) -> dict:
     out = {}
     for item in items:
@@ -146,7 +225,9 @@ def parse_sets(items: list[str]) -> dict:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=("prepare", "time"))
+    ap.add_argument("what", choices=("prepare", "time", "compare", "memory"))
+    ap.add_argument("--peer-scheme", default="wcsph", choices=("wcsph", "wcsph_delta"),
+                    help="PySPH's scheme for compare")
     ap.add_argument("--dx", type=float, required=True, help="particle spacing (m): 0.0045 / 0.0023 / 0.00115 give "
                     "about 10k / 40k / 160k particles")
     ap.add_argument("--steps", type=int, default=300, help="steps timed per repeat")
@@ -161,11 +242,36 @@ def main() -> int:
     if not state_path(args.dx).is_file():
         raise SystemExit(f"no saved state for dx = {args.dx}: run `{sys.argv[0]} prepare --dx {args.dx}` first")
     sets = parse_sets(args.set)
+    if args.what == "memory":
+        m = memory(args.dx)
+        n = m["n_particles"]
+        total = sum(m["arrays"].values())
+        print(f"N = {n:,}: the engine's arrays hold {total / n:.0f} bytes per particle; peak RSS "
+              f"{m['peak_rss_kb'] / 1024:.0f} MB ({m['rss_before_kb'] / 1024:.0f} MB before numpy and the engine were loaded)")
+        for k, v in sorted(m["arrays"].items(), key=lambda kv: -kv[1]):
+            if v / n >= 1.0:
+                print(f"  {k:44s} {v / n:6.1f} B")
+        return 0
     import numba
 
     print(f"numba threads {numba.config.NUMBA_NUM_THREADS}, OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY', '-')}, "
           f"set {sets or '-'}")
-    rows = [time_window(args.dx, args.steps, sets) for _ in range(args.repeats)]
+    if args.what == "compare":
+        both = compare(args.dx, args.steps, args.repeats, sets, args.peer_scheme)
+        rows = both["ours"]
+        peer = both["pysph"]
+        rate_p = sorted(r["n_particles"] * r["steps"] / r["wall_s"] for r in peer)
+        inter_p = sorted(r["n_fluid"] * r["steps"] * r["neighbours_per_fluid_particle"] / r["wall_s"] for r in peer)
+        inter_o = sorted(r["n_fluid"] * r["steps"] * r["neighbours_per_fluid_particle"] / r["wall_s"] for r in rows)
+        print(f"PySPH {args.peer_scheme}: N = {peer[0]['n_particles']:,}, from t = {peer[0]['t0']:.4f} s, "
+              f"{statistics.median(rate_p) / 1e6:.2f} M particle-steps/s (spread {rate_p[0] / 1e6:.2f}-"
+              f"{rate_p[-1] / 1e6:.2f}), {peer[0]['neighbours_per_fluid_particle']:.1f} neighbours per fluid "
+              f"particle, {peer[0]['force_evaluations_per_step']:.0f} force evaluation(s) per step")
+        print(f"neighbour interactions per second (fluid particle-steps x neighbours): oceansph "
+              f"{statistics.median(inter_o) / 1e6:.1f} M, PySPH {statistics.median(inter_p) / 1e6:.1f} M, "
+              f"ratio {statistics.median(inter_o) / statistics.median(inter_p):.2f}")
+    else:
+        rows = [time_window(args.dx, args.steps, sets) for _ in range(args.repeats)]
     s = summarise(rows)
     print(f"N = {s['n_particles']:,} ({s['n_fluid']:,} fluid), {s['steps']} steps from t* = {TSTAR:g}: "
           f"{s['rate_median'] / 1e6:.2f} M particle-steps/s (spread {s['rate_min'] / 1e6:.2f}-{s['rate_max'] / 1e6:.2f}), "

@@ -28,6 +28,11 @@ PySPH's parts, as its WCSPHScheme sets them up (pysph 1.0b2):
     PreStep pass for the gradient, i.e. three neighbour passes per step instead of one),
     and the artificial viscosity moves to MomentumEquationDeltaSPH (fluid-fluid only).
 
+Flowing window: ``--t-start 0.35`` steps untimed to t sqrt(g/H) = 2 first; with ``--serve``
+the process then prints "ready" and times --steps steps for every line it reads on stdin,
+printing a JSON line each time, so that benchmarks/flowing_window.py can alternate the two
+engines on consecutive windows of one flowing run.
+
 Timing: the Application/solver is built (this generates and compiles PySPH's Cython code,
 cached under ~/.pysph between runs), WARMUP steps are taken, then --steps steps are timed.
 Output files are disabled.  OMP_NUM_THREADS is set to --threads; OMP_WAIT_POLICY and other
@@ -64,6 +69,11 @@ def parse_args(argv=None):
     parser.add_argument("--no-openmp", action="store_true",
                         help="run PySPH's serial generated code (ignores --threads)")
     parser.add_argument("--warmup", type=int, default=WARMUP)
+    parser.add_argument("--t-start", type=float, default=0.0,
+                        help="step untimed to this time (s) first: 2 sqrt(H/g) = 0.35 s is the flowing window")
+    parser.add_argument("--serve", action="store_true",
+                        help="after --t-start, print 'ready', then time --steps steps and print a JSON line "
+                             "for every line read on stdin (so a driver can alternate engines)")
     return parser.parse_args(argv)
 
 
@@ -197,6 +207,26 @@ def main(argv=None):
                     solver.update_particle_time()
 
             advance(args.warmup)
+            if args.t_start > solver.t:
+                advance(int(round((args.t_start - solver.t) / dt)))
+            t_window = solver.t
+            if args.serve:
+                nbrs = mean_neighbours(app)
+                os.write(real_stdout, b"ready\n")
+                for _line in sys.stdin:
+                    evaluations = count_evaluations(integrator)
+                    t0 = solver.t
+                    start = time.perf_counter()
+                    advance(args.steps)
+                    wall_s = time.perf_counter() - start
+                    n_total = sum(pa.get_number_of_particles() for pa in app.particles)
+                    fluid = next(pa for pa in app.particles if pa.name == "fluid")
+                    row = {"peer": "pysph", "scheme": args.scheme, "n_particles": n_total,
+                           "n_fluid": fluid.get_number_of_particles(), "steps": args.steps, "wall_s": wall_s,
+                           "t0": t0, "neighbours_per_fluid_particle": nbrs,
+                           "force_evaluations_per_step": evaluations() / args.steps, "openmp": bool(get_config().use_openmp)}
+                    os.write(real_stdout, (json.dumps(row) + "\n").encode())
+                return
             evaluations = count_evaluations(integrator)
             start = time.perf_counter()
             advance(args.steps)
@@ -210,6 +240,7 @@ def main(argv=None):
             finite = bool(np.all(np.isfinite(fluid.x)) and np.all(np.isfinite(fluid.rho)))
             nbrs = mean_neighbours(app)
             result = {
+                "t_start": t_window,
                 "peer": "pysph",
                 "scheme": args.scheme,
                 "n_particles": n_total,

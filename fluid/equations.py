@@ -200,11 +200,20 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             grad_out[i, 1] = 0.0
 
 
+@nb.njit(cache=True, inline="always")
+def _hydrostatic_slopes(rho, eos):
+    """rho'(p) and rho''(p) / 2 of eq. 7 at density rho, eos = (rho0, B, gamma): with
+    r = (rho / rho0)^gamma, rho' = rho / (gamma B r) and rho'' / 2 = (1/gamma - 1) rho' / (2 B r)."""
+    b = eos[1] * (rho / eos[0]) ** eos[2]
+    a = rho / (eos[2] * b)
+    return a, 0.5 * (1.0 / eos[2] - 1.0) * a / b
+
+
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def continuity_pass(
     fpos, fvel, frho, fvol, fphase, ff, ffn,
     spos, svel, svol, fs, fsn,
-    h, cubic, c0_t, delta, rho_grad, period, drho_out,
+    h, cubic, c0_t, delta, rho_grad, hydro_t, gx, gz, period, drho_out,
 ):
     """Eq. 3: D rho_i/Dt = rho_i sum_j V_j u_ij . grad_i W_ij + delta_i over fluid and solid j.
 
@@ -212,8 +221,15 @@ def continuity_pass(
     Molteni & Colagrossi (2009), Comput. Phys. Commun. 180, 861:
     delta h c0 sum 2 (rho_j - rho_i) (r_ji . grad_i W_ij)/(r^2 + eta^2) V_j,
     and with ``rho_grad`` given, the Antuono et al. (2012) form that
-    subtracts (<grad rho>^L_i + <grad rho>^L_j) . grad_i W_ij.
-    ``delta`` None: no diffusion.  Solid j move with their own (prescribed) velocity.
+    subtracts (<grad rho>^L_i + <grad rho>^L_j) . grad_i W_ij; with ``hydro_t`` given
+    (rho0, B, gamma of each phase), the form of Fourtakas et al. (2019), Comput. Fluids 190,
+    346 (DualSPHysics' DDT of type 2), that diffuses only the departure from hydrostatics,
+    rho_j - rho_i - rho_ji^H, for no extra pass.  rho_ji^H is the density difference that
+    hydrostatics gives the pair from i's state: dp = p_j - p_i = -rho_i g . r_ij, and
+    rho_ji^H = rho'(p_i) dp + rho''(p_i) dp^2 / 2 from eq. 7 (the Taylor series of
+    DualSPHysics' (1 + rho0 g dz / B)^(1/gamma) about p_i instead of the surface; its next term
+    is below 1e-5 of rho_ji^H within 2h of the surface of a 1 m deep tank).  ``delta`` None:
+    no diffusion.  Solid j move with their own (prescribed) velocity.
     """
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
@@ -225,6 +241,8 @@ def continuity_pass(
         rhoi = frho[i]
         div = 0.0
         diff = 0.0
+        if hydro_t is not None:
+            ha, hb = _hydrostatic_slopes(rhoi, hydro_t[fphase[i]])
         for n in range(ffn[i]):
             j = ff[i, n]
             dx = _wrap(xi - fpos[j, 0], period)
@@ -236,7 +254,11 @@ def continuity_pass(
             if delta is not None:
                 if fphase[j] == fphase[i]:
                     # r_ji . grad_i W = -F r^2
-                    psi = -2.0 * (frho[j] - rhoi) * f * r2 / (r2 + eta2)
+                    drho = frho[j] - rhoi
+                    if hydro_t is not None:  # p_j - p_i = -rho_i g . r_ij, r_ij = (dx, dz)
+                        dp = -rhoi * (gx * dx + gz * dz)
+                        drho -= dp * (ha + hb * dp)
+                    psi = -2.0 * drho * f * r2 / (r2 + eta2)
                     if rho_grad is not None:
                         psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
                     diff += psi * vj
@@ -418,7 +440,7 @@ def momentum_pass(
 def fused_pass(
     fpos, fvel, frho, fvol, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, svol, wghost, wrho, wpvol2, wmass, fs, fsn,
-    h, cubic, gx, gz, c0_t, alpha, delta, rho_grad, mu_t, wall_lam, period, drho_out, acc_out,
+    h, cubic, gx, gz, c0_t, alpha, delta, rho_grad, hydro_t, mu_t, wall_lam, period, drho_out, acc_out,
 ):
     """Eq. 3 and eq. 4 in one neighbour loop (the one-pass scheme, integrator.py): the
     continuity rate of continuity_pass and the acceleration of momentum_pass, term for
@@ -440,6 +462,8 @@ def fused_pass(
         diff = 0.0
         ax = 0.0
         az = 0.0
+        if hydro_t is not None:
+            ha, hb = _hydrostatic_slopes(rhoi, hydro_t[phi])
         for n in range(ffn[i]):
             j = ff[i, n]
             dx = _wrap(xi - fpos[j, 0], period)
@@ -452,7 +476,11 @@ def fused_pass(
             div += vj * f * (uij * dx + wij * dz)
             if delta is not None:
                 if fphase[j] == phi:
-                    psi = -2.0 * (frho[j] - rhoi) * f * r2 / (r2 + eta2)
+                    drho = frho[j] - rhoi
+                    if hydro_t is not None:
+                        dp = -rhoi * (gx * dx + gz * dz)
+                        drho -= dp * (ha + hb * dp)
+                    psi = -2.0 * drho * f * r2 / (r2 + eta2)
                     if rho_grad is not None:
                         psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
                     diff += psi * vj

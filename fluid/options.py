@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from .eos import PhaseEOS
 from .kernels import KERNELS, SUPPORT_FACTOR
 
-DELTA_FORMS = ("molteni", "antuono")
+DELTA_FORMS = ("molteni", "antuono", "fourtakas")
 SCHEMES = ("two_pass", "one_pass")
 WALL_SHEARS = ("none", "laminar")
 
@@ -20,7 +20,8 @@ class FluidOptions:
     phase, indexed by the particles' ``phase``; gravity (m/s^2); alpha:
     artificial viscosity (eq. 5) or None; delta: density-diffusion coefficient
     (eq. 3, typically 0.1) or None, in the ``delta_form`` of Molteni &
-    Colagrossi (2009) or Antuono et al. (2012); mu: dynamic viscosity per phase
+    Colagrossi (2009), Antuono et al. (2012: a density-gradient pass more) or Fourtakas et
+    al. (2019: hydrostatics taken out of the diffused difference, no extra pass); mu: dynamic viscosity per phase
     (Pa s) or None; wall_shear: how solids act on the fluid's shear, "none" (free
     slip) or "laminar" (no-slip through the laminar term with Adami's ghost velocity
     and the fluid's own viscosity: the physical wall shear, needs mu).  The artificial

@@ -337,6 +337,8 @@ class FluidSolver:
         self.wall_rho[:] = self.rho0_t[None, :]
         self.wall_mass[:] = self.wall_rho * solid.vol[:, None]
         antuono = options.delta is not None and options.delta_form == "antuono"
+        fourtakas = options.delta is not None and options.delta_form == "fourtakas"
+        self.hydro_t = np.stack([self.rho0_t, self.b_t, self.gamma_t], axis=1) if fourtakas else None
         self._rho_grad = np.zeros((fluid.capacity, 2)) if antuono else None
         self.rho_grad = None if self._rho_grad is None else self._rho_grad[: fluid.n]
         self._shift = np.zeros((fluid.capacity, 2)) if options.shifting is not None else None
@@ -431,7 +433,7 @@ class FluidSolver:
         continuity_pass(
             f.pos, f.vel, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.count,
             s.pos, s.vel, s.vol, nb_.fs.index, nb_.fs.count,
-            h, cubic, self.c0_t, self.delta, self.rho_grad, self.period, f.drho,
+            h, cubic, self.c0_t, self.delta, self.rho_grad, self.hydro_t, self.gx, self.gz, self.period, f.drho,
         )
 
     def _walls(self) -> None:
@@ -465,7 +467,7 @@ class FluidSolver:
         fused_pass(
             f.pos, f.vel, f.rho, f.vol, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.count,
             s.pos, s.vel, s.vol, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index,
-            nb_.fs.count, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.delta, self.rho_grad, self.mu_t,
+            nb_.fs.count, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.delta, self.rho_grad, self.hydro_t, self.mu_t,
             self.wall_lam, self.period, f.drho, f.acc,
         )
         if self.open_boundaries:

@@ -20,7 +20,7 @@ GAMMA_WATER = 7.0
 @dataclass
 class Numerics:
     """dx (m); h = h_factor dx; kernel; alpha: artificial viscosity (eq. 5) or None; delta:
-    density diffusion (eq. 3) or None, in delta_form "molteni" or "antuono"; c0 = c0_factor
+    density diffusion (eq. 3) or None, in delta_form "molteni", "antuono" or "fourtakas"; c0 = c0_factor
     sqrt(g d) with the study's depth scale d; wall_shear (FluidOptions); mu: laminar dynamic viscosity
     (Pa s) or None; g (m/s^2).  Time step: dt_mode "fixed" uses dt (s), or where dt is
     None the study's paper dt scaled with dx (a constant CFL number); "cfl" takes each
