@@ -209,6 +209,66 @@ def _hydrostatic_slopes(rho, eos):
     return a, 0.5 * (1.0 / eos[2] - 1.0) * a / b
 
 
+@nb.njit(cache=True, inline="always")
+def _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, fvol, fphase, delta, rho_grad,
+                           hydro_t, ha, hb, gx, gz, eta2):
+    """Fluid neighbour j's share of eq. 3 for particle i: (V_j u_ij . grad_i W_ij, its density
+    diffusion psi_ij V_j before the factor delta h c0; 0 for a pair of two phases), shared by
+    continuity_pass and fused_pass.  r_ji . grad_i W = -F r^2."""
+    vj = fvol[j]
+    div = vj * f * ((ui - fvel[j, 0]) * dx + (wi - fvel[j, 1]) * dz)
+    diff = 0.0
+    if delta is not None:
+        if fphase[j] == phi:
+            drho = frho[j] - rhoi
+            if hydro_t is not None:  # p_j - p_i = -rho_i g . r_ij, r_ij = (dx, dz)
+                dp = -rhoi * (gx * dx + gz * dz)
+                drho -= dp * (ha + hb * dp)
+            psi = -2.0 * drho * f * r2 / (r2 + eta2)
+            if rho_grad is not None:
+                psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
+            diff = psi * vj
+    return div, diff
+
+
+@nb.njit(cache=True, inline="always")
+def _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2, fmass, fphase,
+                         c0_t, alpha, mu_t, h, eta2):
+    """Fluid neighbour j's share of eq. 4's sums for particle i (pressure, artificial and
+    laminar viscosity; see momentum_pass), shared by momentum_pass and fused_pass."""
+    s = -(pvi + fpvol2[j]) * inv_mi
+    uij = ui - fvel[j, 0]
+    wij = wi - fvel[j, 1]
+    if alpha is not None:
+        # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
+        # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
+        ur = min(uij * dx + wij * dz, 0.0)
+        s += fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
+    ax = s * f * dx
+    az = s * f * dz
+    if mu_t is not None:
+        v = fmass[j] * (mu_t[phi] + mu_t[fphase[j]]) * f * r2 / (rhoi * frho[j] * (r2 + eta2))
+        ax += v * uij
+        az += v * wij
+    return ax, az
+
+
+@nb.njit(cache=True, inline="always")
+def _momentum_wall_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, wghost, wrho, wpvol2, wmass, mu_t,
+                        wall_lam, eta2):
+    """Solid neighbour j's share of eq. 4's sums for fluid particle i, with j's wall state of
+    i's phase (Adami walls, eq. 8; laminar no-slip only where ``wall_lam``), shared by
+    momentum_pass, fused_pass and, times -m_i, solid_force_pass."""
+    s = -(pvi + wpvol2[j, phi]) * inv_mi
+    ax = s * f * dx
+    az = s * f * dz
+    if mu_t is not None and wall_lam is not None:
+        v = wmass[j, phi] * 2.0 * mu_t[phi] * f * r2 / (rhoi * wrho[j, phi] * (r2 + eta2))
+        ax += v * (ui - wghost[j, phi, 0])
+        az += v * (wi - wghost[j, phi, 1])
+    return ax, az
+
+
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def continuity_pass(
     fpos, fvel, frho, fvol, fphase, ff, ffn,
@@ -228,7 +288,7 @@ def continuity_pass(
     hydrostatics gives the pair from i's state: dp = p_j - p_i = -rho_i g . r_ij, and
     rho_ji^H = rho'(p_i) dp + rho''(p_i) dp^2 / 2 from eq. 7 (the Taylor series of
     DualSPHysics' (1 + rho0 g dz / B)^(1/gamma) about p_i instead of the surface; its next term
-    is below 1e-5 of rho_ji^H within 2h of the surface of a 1 m deep tank).  ``delta`` None:
+    is of relative size (rho g 2h / (B + p))^2, 2e-5 in the hydrostatic tank at dx = 0.02).  ``delta`` None:
     no diffusion.  Solid j move with their own (prescribed) velocity.
     """
     inv_h = 1.0 / h
@@ -239,29 +299,23 @@ def continuity_pass(
         ui = fvel[i, 0]
         wi = fvel[i, 1]
         rhoi = frho[i]
+        phi = fphase[i]
+        ha = 0.0
+        hb = 0.0
+        if hydro_t is not None:
+            ha, hb = _hydrostatic_slopes(rhoi, hydro_t[phi])
         div = 0.0
         diff = 0.0
-        if hydro_t is not None:
-            ha, hb = _hydrostatic_slopes(rhoi, hydro_t[fphase[i]])
         for n in range(ffn[i]):
             j = ff[i, n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
-            vj = fvol[j]
-            div += vj * f * ((ui - fvel[j, 0]) * dx + (wi - fvel[j, 1]) * dz)
-            if delta is not None:
-                if fphase[j] == fphase[i]:
-                    # r_ji . grad_i W = -F r^2
-                    drho = frho[j] - rhoi
-                    if hydro_t is not None:  # p_j - p_i = -rho_i g . r_ij, r_ij = (dx, dz)
-                        dp = -rhoi * (gx * dx + gz * dz)
-                        drho -= dp * (ha + hb * dp)
-                    psi = -2.0 * drho * f * r2 / (r2 + eta2)
-                    if rho_grad is not None:
-                        psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
-                    diff += psi * vj
+            dv, df = _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, fvol, fphase, delta,
+                                            rho_grad, hydro_t, ha, hb, gx, gz, eta2)
+            div += dv
+            diff += df
         for n in range(fsn[i]):
             j = fs[i, n]
             dx = _wrap(xi - spos[j, 0], period)
@@ -271,7 +325,7 @@ def continuity_pass(
             div += svol[j] * f * ((ui - svel[j, 0]) * dx + (wi - svel[j, 1]) * dz)
         d = rhoi * div
         if delta is not None:
-            d += delta * h * c0_t[fphase[i]] * diff
+            d += delta * h * c0_t[phi] * diff
         drho_out[i] = d
 
 
@@ -405,33 +459,20 @@ def momentum_pass(
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
-            s = -(pvi + fpvol2[j]) * inv_mi
-            uij = ui - fvel[j, 0]
-            wij = wi - fvel[j, 1]
-            if alpha is not None:
-                # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
-                # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
-                ur = min(uij * dx + wij * dz, 0.0)
-                s += fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
-            ax += s * f * dx
-            az += s * f * dz
-            if mu_t is not None:
-                v = fmass[j] * (mu_t[fphase[i]] + mu_t[fphase[j]]) * f * r2 / (rhoi * frho[j] * (r2 + eta2))
-                ax += v * uij
-                az += v * wij
+            px, pz = _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
+                                          fmass, fphase, c0_t, alpha, mu_t, h, eta2)
+            ax += px
+            az += pz
         for n in range(fsn[i]):
             j = fs[i, n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
-            s = -(pvi + wpvol2[j, phi]) * inv_mi
-            ax += s * f * dx
-            az += s * f * dz
-            if mu_t is not None and wall_lam is not None:
-                v = wmass[j, phi] * 2.0 * mu_t[phi] * f * r2 / (rhoi * wrho[j, phi] * (r2 + eta2))
-                ax += v * (ui - wghost[j, phi, 0])
-                az += v * (wi - wghost[j, phi, 1])
+            px, pz = _momentum_wall_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, wghost, wrho, wpvol2,
+                                         wmass, mu_t, wall_lam, eta2)
+            ax += px
+            az += pz
         acc_out[i, 0] = ax + gx
         acc_out[i, 1] = az + gz
 
@@ -458,44 +499,28 @@ def fused_pass(
         pvi = fpvol2[i]
         phi = fphase[i]
         ci = c0_t[phi]
+        ha = 0.0
+        hb = 0.0
+        if hydro_t is not None:
+            ha, hb = _hydrostatic_slopes(rhoi, hydro_t[phi])
         div = 0.0
         diff = 0.0
         ax = 0.0
         az = 0.0
-        if hydro_t is not None:
-            ha, hb = _hydrostatic_slopes(rhoi, hydro_t[phi])
         for n in range(ffn[i]):
             j = ff[i, n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
-            uij = ui - fvel[j, 0]
-            wij = wi - fvel[j, 1]
-            vj = fvol[j]
-            div += vj * f * (uij * dx + wij * dz)
-            if delta is not None:
-                if fphase[j] == phi:
-                    drho = frho[j] - rhoi
-                    if hydro_t is not None:
-                        dp = -rhoi * (gx * dx + gz * dz)
-                        drho -= dp * (ha + hb * dp)
-                    psi = -2.0 * drho * f * r2 / (r2 + eta2)
-                    if rho_grad is not None:
-                        psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
-                    diff += psi * vj
-            s = -(pvi + fpvol2[j]) * inv_mi
-            if alpha is not None:
-                # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
-                # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
-                ur = min(uij * dx + wij * dz, 0.0)
-                s += fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
-            ax += s * f * dx
-            az += s * f * dz
-            if mu_t is not None:
-                v = fmass[j] * (mu_t[phi] + mu_t[fphase[j]]) * f * r2 / (rhoi * frho[j] * (r2 + eta2))
-                ax += v * uij
-                az += v * wij
+            dv, df = _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, fvol, fphase, delta,
+                                            rho_grad, hydro_t, ha, hb, gx, gz, eta2)
+            div += dv
+            diff += df
+            px, pz = _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
+                                          fmass, fphase, c0_t, alpha, mu_t, h, eta2)
+            ax += px
+            az += pz
         for n in range(fsn[i]):
             j = fs[i, n]
             dx = _wrap(xi - spos[j, 0], period)
@@ -503,13 +528,10 @@ def fused_pass(
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             div += svol[j] * f * ((ui - svel[j, 0]) * dx + (wi - svel[j, 1]) * dz)
-            s = -(pvi + wpvol2[j, phi]) * inv_mi
-            ax += s * f * dx
-            az += s * f * dz
-            if mu_t is not None and wall_lam is not None:
-                v = wmass[j, phi] * 2.0 * mu_t[phi] * f * r2 / (rhoi * wrho[j, phi] * (r2 + eta2))
-                ax += v * (ui - wghost[j, phi, 0])
-                az += v * (wi - wghost[j, phi, 1])
+            px, pz = _momentum_wall_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, wghost, wrho, wpvol2,
+                                         wmass, mu_t, wall_lam, eta2)
+            ax += px
+            az += pz
         d = rhoi * div
         if delta is not None:
             d += delta * h * ci * diff
@@ -568,8 +590,9 @@ def solid_force_pass(
     fpos, fvel, frho, fpvol2, fmass, fphase,
     h, cubic, mu_t, wall_lam, period, force_out,
 ):
-    """Force (N/m) of the fluid on each solid particle of a group (group >= 0): minus the
-    solid's pair terms in momentum_pass, so that action equals reaction exactly."""
+    """Force (N/m) of the fluid on each solid particle of a group (group >= 0): minus m_i times
+    the solid's pair term in momentum_pass (the same function), so that action equals
+    reaction to rounding."""
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
     for k in nb.prange(spos.shape[0]):
@@ -588,14 +611,10 @@ def solid_force_pass(
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             mi = fmass[i]
-            ph = fphase[i]
-            s = fpvol2[i] + wpvol2[k, ph]  # = -m_i * (pressure coefficient of a_i)
-            fx += s * f * dx
-            fz += s * f * dz
-            if mu_t is not None and wall_lam is not None:
-                v = mi * wmass[k, ph] * 2.0 * mu_t[ph] * f * r2 / (frho[i] * wrho[k, ph] * (r2 + eta2))
-                fx -= v * (fvel[i, 0] - wghost[k, ph, 0])
-                fz -= v * (fvel[i, 1] - wghost[k, ph, 1])
+            ax, az = _momentum_wall_pair(k, dx, dz, r2, f, fvel[i, 0], fvel[i, 1], frho[i], 1.0 / mi, fpvol2[i],
+                                         fphase[i], wghost, wrho, wpvol2, wmass, mu_t, wall_lam, eta2)
+            fx -= mi * ax
+            fz -= mi * az
         force_out[k, 0] = fx
         force_out[k, 1] = fz
 
