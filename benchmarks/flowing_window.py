@@ -188,8 +188,8 @@ rows = {{}}
 for set_name, ps in (("fluid", s.fluid), ("solid", s.solid)):
     for k in ps.array_names():
         rows[f"{{set_name}}.{{k}}"] = getattr(ps, k).nbytes
-    for k, a in ps._scratch.items():
-        rows[f"{{set_name}}.{{k}} (sort buffer)"] = a.nbytes
+    for k, a in ps._spare.items():
+        rows[f"{{set_name}} sort buffer {{k[0]}}{{k[1]}}"] = a.nbytes
 nbh = s.nbh
 for nm in ("ff", "fs", "sf"):
     lst = getattr(nbh, nm)

@@ -54,7 +54,7 @@ class ParticleSet:
     pos_start: np.ndarray | None = None  # the one-pass scheme's r^n, u^n, rho^n within a step (fluid.integrator)
     vel_start: np.ndarray | None = None
     rho_start: np.ndarray | None = None
-    _scratch: dict = field(default_factory=dict, repr=False)
+    _spare: dict = field(default_factory=dict, repr=False)  # one sort buffer per (dtype, row shape): see reorder
     _store: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -114,8 +114,8 @@ class ParticleSet:
             store = np.zeros((capacity,) + a.shape[1:], dtype=a.dtype)
             store[:n] = a
             self._store[name] = store
-            self._scratch[name] = np.zeros_like(store)
             setattr(self, name, store[:n])
+        self._spare.clear()  # spares of the old size
 
     def storage(self, name: str) -> np.ndarray:
         """The whole storage (capacity rows) behind array ``name`` (after ``reserve``)."""
@@ -129,23 +129,29 @@ class ParticleSet:
             setattr(self, name, self._store[name][:n])
 
     def reorder(self, order: np.ndarray) -> None:
-        """Permute every array by ``order`` (new k holds old order[k]); no allocation after the first call."""
+        """Permute every array by ``order`` (new k holds old order[k]); no allocation after the
+        first call.  Each array is gathered into the spare buffer of its dtype and row shape,
+        takes that buffer, and leaves its old one as the next array's spare: one buffer per kind
+        of array (5 for the fluid set) instead of one per array (15), 100 bytes per particle less."""
         n = self.n
         for name in self.array_names():
             src = getattr(self, name)
-            if name in self._store:  # by capacity: gather into the other storage and swap the two
-                full = self._scratch[name]
+            key = (src.dtype.str, src.shape[1:])
+            if name in self._store:  # by capacity: the spare is of capacity rows too
+                full = self._spare.get(key)
+                if full is None:
+                    full = np.empty_like(self._store[name])
                 gather_rows(src, order, full[:n])
-                self._scratch[name] = self._store[name]
+                self._spare[key] = self._store[name]
                 self._store[name] = full
                 setattr(self, name, full[:n])
                 continue
-            dst = self._scratch.get(name)
+            dst = self._spare.get(key)
             if dst is None:
                 dst = np.empty_like(src)
             gather_rows(src, order, dst)
             setattr(self, name, dst)
-            self._scratch[name] = src
+            self._spare[key] = src
 
     @classmethod
     def empty(cls) -> "ParticleSet":
