@@ -1,0 +1,46 @@
+"""Is the 148k slowdown the memory order? Time the momentum pass on the same state with
+the fluid renumbered: cell order (as the engine), Morton order, random order."""
+import pickle, sys, time
+sys.path.insert(0, "/work/main")
+import numpy as np
+from studies.dam_break import Params, build
+from fluid.equations import momentum_pass
+dx = float(sys.argv[1])
+saved = pickle.load(open(f"/work/main/benchmarks/.states/dam_break_dx{dx:g}_tstar2.pkl", "rb"))
+sc = build(Params(dx=saved["dx"], **saved["tank"]))
+s = sc.solver
+s.restore_state(saved["state"])
+f, so, nb_ = s.fluid, s.solid, s.nbh
+n = f.n
+
+def morton(pos, size):
+    q = ((pos - pos.min(axis=0)) / size).astype(np.int64)
+    key = np.zeros(len(pos), dtype=np.int64)
+    for b in range(16):
+        key |= ((q[:, 0] >> b) & 1) << (2 * b) | ((q[:, 1] >> b) & 1) << (2 * b + 1)
+    return key
+
+orders = {"cells (engine)": np.arange(n), "morton (cell/4)": np.argsort(morton(f.pos, s.grid.size / 4), kind="stable"),
+          "random": np.random.default_rng(1).permutation(n)}
+res = {}
+for name, perm in orders.items():
+    inv = np.empty(n, dtype=np.int64); inv[perm] = np.arange(n)
+    ff = inv[nb_.ff.index[perm]].astype(np.int32)
+    ffn = nb_.ff.count[perm].copy()
+    fs = nb_.fs.index[perm].copy(); fsn = nb_.fs.count[perm].copy()
+    A = (f.pos[perm].copy(), f.vel[perm].copy(), f.rho[perm].copy(), f.pvol2[perm].copy(), f.mass[perm].copy(),
+         f.phase[perm].copy(), ff, ffn, so.pos, so.vel, s.wall_ghost, s.wall_rho, s.wall_pvol2, s.wall_mass, fs, fsn,
+         s.opt.h, s.cubic, s.gx, s.gz, s.c0_t, s.alpha, s.mu_t, s.wall_lam, s.period, np.zeros((n, 2)))
+    momentum_pass(*A)
+    acc = A[-1][inv]
+    t = []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        for _ in range(10):
+            momentum_pass(*A)
+        t.append((time.perf_counter() - t0) / 10)
+    res[name] = np.median(t)
+    if name == "cells (engine)":
+        ref = acc.copy()
+    print(f"n = {n}: {name:16s} {1e3 * res[name]:7.2f} ms  {1e9 * res[name] / n:6.1f} ns per fluid particle"
+          f"  (acc equal to the engine's order: {np.allclose(acc, ref, rtol=1e-12, atol=1e-9)})", flush=True)
