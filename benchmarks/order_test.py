@@ -1,12 +1,24 @@
-"""Is the 148k slowdown the memory order? Time the momentum pass on the same state with
-the fluid renumbered: cell order (as the engine), Morton order, random order."""
-import pickle, sys, time
-sys.path.insert(0, "/work/main")
-import numpy as np
-from studies.dam_break import Params, build
-from fluid.equations import momentum_pass
+"""How much the memory order of the particles costs: the momentum pass on a saved flowing
+dam-break state (benchmarks/flowing_window.py prepare --dx DX) with the fluid renumbered in
+the engine's cell order, in Morton order and at random (the lists renumbered alike).
+
+    python benchmarks/order_test.py DX
+"""
+import pickle
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+import numpy as np  # noqa: E402
+
+from benchmarks.flowing_window import state_path  # noqa: E402
+from fluid.equations import momentum_pass  # noqa: E402
+from studies.dam_break import Params, build  # noqa: E402
+
 dx = float(sys.argv[1])
-saved = pickle.load(open(f"/work/main/benchmarks/.states/dam_break_dx{dx:g}_tstar2.pkl", "rb"))
+saved = pickle.load(open(state_path(dx), "rb"))
 sc = build(Params(dx=saved["dx"], **saved["tank"]))
 s = sc.solver
 s.restore_state(saved["state"])
