@@ -2,7 +2,7 @@
 dam-break state (benchmarks/flowing_window.py prepare --dx DX) with the fluid renumbered in
 the engine's cell order, in Morton order and at random (the lists renumbered alike).
 
-    python benchmarks/order_test.py DX
+    python benchmarks/memory_order.py DX
 """
 import pickle
 import sys
