@@ -58,40 +58,49 @@ def _wrap(dx, period):
     return dx - period * np.floor(dx / period + 0.5)
 
 
+@nb.njit(cache=True)
+def _largest(count):
+    """The largest entry of ``count`` (0 for none)."""
+    m = 0
+    for k in range(count.shape[0]):
+        m = max(m, count[k])
+    return m
+
+
+@nb.njit(cache=True)
+def _append_within(i, xi, zi, bpos, lo, hi, r2max, same, period, nbr, c):
+    """Append to row i of ``nbr``, from count c, the particles lo..hi-1 of set B within
+    sqrt(r2max) of (xi, zi) (j != i where ``same``); returns the new count.  The append is
+    branchless: j is written at the count, which moves on by the comparison (about a third
+    of the candidates are accepted, so a branch would be mispredicted)."""
+    maxn = nbr.shape[1]
+    for j in range(lo, hi):
+        if same is not None and j == i:
+            continue
+        dx = _wrap(xi - bpos[j, 0], period)
+        dz = zi - bpos[j, 1]
+        if c < maxn:
+            nbr[i, c] = j
+        c += dx * dx + dz * dz < r2max
+    return c
+
+
 @nb.njit(cache=True, parallel=True)
 def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, nbr, count):
     """nbr[i, :count[i]] = the particles j of set B within ``radius`` of particle i of
     set A (j != i when ``same`` is given), gathered from the 3 x 3 cells around i's cell:
     the three cells of a row are one contiguous range of the sorted set B.  Returns the
-    largest count; a count above nbr.shape[1] means the list overflowed.
-
-    The append is branchless: j is written at the count, which moves on by the comparison
-    (about a third of the candidates are accepted, so a branch would be mispredicted)."""
+    largest count; a count above nbr.shape[1] means the list overflowed (_append_within)."""
     r2max = radius * radius
-    maxn = nbr.shape[1]
     for i in nb.prange(apos.shape[0]):
         xi = apos[i, 0]
         zi = apos[i, 1]
-        cx = acell[i] % ncx
-        cz = acell[i] // ncx
-        c0 = max(cx - 1, 0)
-        c1 = min(cx + 1, ncx - 1) + 1
         c = 0
-        for rz in range(max(cz - 1, 0), min(cz + 2, ncz)):
-            for j in range(bstart[rz * ncx + c0], bstart[rz * ncx + c1]):
-                if same is not None and j == i:
-                    continue
-                dx = xi - bpos[j, 0]
-                dz = zi - bpos[j, 1]
-                if c < maxn:
-                    nbr[i, c] = j
-                c += dx * dx + dz * dz < r2max
+        for dzc in range(-1, 2):
+            lo, hi = _row_range(bstart, acell[i], dzc, ncx, ncz)
+            c = _append_within(i, xi, zi, bpos, lo, hi, r2max, same, None, nbr, c)
         count[i] = c
-    m = 0
-    for i in range(apos.shape[0]):
-        if count[i] > m:
-            m = count[i]
-    return m
+    return _largest(count)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -99,7 +108,6 @@ def build_neighbour_list_periodic(apos, acell, bpos, bstart, ncx, ncz, radius, s
     """build_neighbour_list in a domain periodic in x with the given period (m): the
     columns of cells wrap, so each of the 3 x 3 cells is scanned apart."""
     r2max = radius * radius
-    maxn = nbr.shape[1]
     for i in nb.prange(apos.shape[0]):
         xi = apos[i, 0]
         zi = apos[i, 1]
@@ -112,20 +120,9 @@ def build_neighbour_list_periodic(apos, acell, bpos, bstart, ncx, ncz, radius, s
                 continue
             for dxc in range(-1, 2):
                 cell = rz * ncx + (cx + dxc + ncx) % ncx
-                for j in range(bstart[cell], bstart[cell + 1]):
-                    if same is not None and j == i:
-                        continue
-                    dx = _wrap(xi - bpos[j, 0], period)
-                    dz = zi - bpos[j, 1]
-                    if c < maxn:
-                        nbr[i, c] = j
-                    c += dx * dx + dz * dz < r2max
+                c = _append_within(i, xi, zi, bpos, bstart[cell], bstart[cell + 1], r2max, same, period, nbr, c)
         count[i] = c
-    m = 0
-    for i in range(apos.shape[0]):
-        if count[i] > m:
-            m = count[i]
-    return m
+    return _largest(count)
 
 
 @nb.njit(cache=True, parallel=True)
