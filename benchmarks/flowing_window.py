@@ -102,6 +102,7 @@ for _ in range(5):  # compile and warm
     solver.step(scene.dt)
 times.clear()
 b0 = solver.nbh.n_builds
+r0 = sum(getattr(solver.nbh, k).n_retries for k in ("ff", "fs", "sf"))
 t0 = time.perf_counter()
 for _ in range({steps}):
     solver.step(scene.dt)
@@ -110,13 +111,16 @@ n, nf = solver.n_particles, solver.fluid.n
 times["integrator"] = wall - sum(times.values())
 import numpy as np
 def within(lst, a, b):  # pairs of the list inside the kernel support 2h
-    k = np.arange(lst.index.shape[1])[None, :] < lst.count[:, None]
-    d = a[:, None, :] - b[lst.index]
-    return int(((np.einsum("ijk,ijk->ij", d, d) < (2 * solver.opt.h) ** 2) & k).sum())
+    start, count = lst.rows.T.astype(np.int64)
+    i = np.repeat(np.arange(count.shape[0]), count)
+    j = lst.index[np.repeat(start, count) + np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)]
+    d = a[i] - b[j]
+    return int((np.einsum("ij,ij->i", d, d) < (2 * solver.opt.h) ** 2).sum())
 nbrs = (within(solver.nbh.ff, solver.fluid.pos, solver.fluid.pos)
         + within(solver.nbh.fs, solver.fluid.pos, solver.solid.pos)) / nf
 print(json.dumps({{"n_particles": n, "n_fluid": nf, "steps": {steps}, "wall_s": wall, "t0": saved["t"],
-                  "rebuilds": solver.nbh.n_builds - b0, "pass_s": times, "neighbours_per_fluid_particle": nbrs}}))
+                  "rebuilds": solver.nbh.n_builds - b0,
+                  "list_retries": sum(getattr(solver.nbh, k).n_retries for k in ("ff", "fs", "sf")) - r0, "pass_s": times, "neighbours_per_fluid_particle": nbrs}}))
 '''
 
 
@@ -140,7 +144,8 @@ def summarise(rows: list[dict]) -> dict:
             "rate_median": statistics.median(rate), "rate_min": min(rate), "rate_max": max(rate),
             "rate_fluid_median": statistics.median(rate_f),
             "ns_per_particle_step": 1e9 / statistics.median(rate),
-            "steps_per_rebuild": r0["steps"] / max(r0["rebuilds"], 1), "pass_share": shares}
+            "steps_per_rebuild": r0["steps"] / max(r0["rebuilds"], 1), "list_retries": r0.get("list_retries"),
+            "pass_share": shares}
 
 
 def compare(dx: float, steps: int, repeats: int, sets: dict, scheme: str) -> dict:
@@ -194,7 +199,8 @@ for set_name, ps in (("fluid", s.fluid), ("solid", s.solid)):
 nbh = s.nbh
 for nm in ("ff", "fs", "sf"):
     lst = getattr(nbh, nm)
-    rows[f"{{nm}} list ({{lst._index.shape[1]}} wide, mean {{lst.count.mean():.1f}})"] = lst._index.nbytes + lst._count.nbytes
+    rows[f"{{nm}} list (compressed rows, mean {{lst.rows[:, 1].mean():.1f}}, index {{lst.index.shape[0]}} for {{lst.entries}})"] = (
+        lst.index.nbytes + lst._rows.nbytes + lst._offsets.nbytes + lst._need.nbytes)
 for nm in ("fcells", "scells"):
     c = getattr(nbh, nm)
     rows[f"{{nm}}"] = sum(getattr(c, k).nbytes for k in ("start", "_cell", "_cell_of", "_order", "_fill"))
@@ -277,7 +283,7 @@ def main() -> int:
     print(f"N = {s['n_particles']:,} ({s['n_fluid']:,} fluid), {s['steps']} steps from t* = {TSTAR:g}: "
           f"{s['rate_median'] / 1e6:.2f} M particle-steps/s (spread {s['rate_min'] / 1e6:.2f}-{s['rate_max'] / 1e6:.2f}), "
           f"fluid only {s['rate_fluid_median'] / 1e6:.2f} M, {s['ns_per_particle_step']:.0f} ns per particle-step, "
-          f"a rebuild every {s['steps_per_rebuild']:.1f} steps")
+          f"a rebuild every {s['steps_per_rebuild']:.1f} steps, {s['list_retries']} list builds repeated (a block outgrew its segment)")
     for k, v in sorted(s["pass_share"].items(), key=lambda kv: -kv[1]):
         if v > 0:
             print(f"  {k:12s} {100 * v:5.1f} %")

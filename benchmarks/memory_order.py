@@ -37,9 +37,9 @@ orders = {"cells (engine)": np.arange(n), "morton (cell/4)": np.argsort(morton(f
 res = {}
 for name, perm in orders.items():
     inv = np.empty(n, dtype=np.int64); inv[perm] = np.arange(n)
-    ff = inv[nb_.ff.index[perm]].astype(np.int32)
-    ffn = nb_.ff.count[perm].copy()
-    fs = nb_.fs.index[perm].copy(); fsn = nb_.fs.count[perm].copy()
+    ff = inv[nb_.ff.index].astype(np.int32)  # compressed rows: each row keeps its place in the index
+    ffn = nb_.ff.rows[perm].copy()
+    fs = nb_.fs.index.copy(); fsn = nb_.fs.rows[perm].copy()
     A = (f.pos[perm].copy(), f.vel[perm].copy(), f.rho[perm].copy(), f.pvol2[perm].copy(), f.mass[perm].copy(),
          f.phase[perm].copy(), ff, ffn, so.pos, so.vel, s.wall_ghost, s.wall_rho, s.wall_pvol2, s.wall_mass, fs, fsn,
          s.opt.h, s.cubic, s.gx, s.gz, s.c0_t, s.alpha, s.mu_t, s.wall_lam, s.period, np.zeros((n, 2)))

@@ -11,7 +11,8 @@ viscosity compiles and runs no code for it.
 A domain may be periodic in x (``period``, m): separations then take the
 minimum image.  Neighbours come from Verlet lists (Verlet 1967) built from the cell lists
 (cells.py) with a skin: ff (fluid -> fluid), fs (fluid -> solid) and sf
-(solid -> fluid), each a (n, max) index array with counts.  A pair in a list
+(solid -> fluid), each in compressed rows: a flat index array and, per particle, the
+start and count of its row (``ffn[i, 0]``, ``ffn[i, 1]``).  A pair in a list
 may lie beyond the kernel support (the skin reaches 2.2 h): the kernels are exactly 0
 there (kernels.py), so the passes sum every entry without testing r < 2h, and the
 artificial viscosity's "approaching pairs only" is min(u_ij . r_ij, 0).  Both were
@@ -58,71 +59,82 @@ def _wrap(dx, period):
     return dx - period * np.floor(dx / period + 0.5)
 
 
-@nb.njit(cache=True)
-def _largest(count):
-    """The largest entry of ``count`` (0 for none)."""
-    m = 0
-    for k in range(count.shape[0]):
-        m = max(m, count[k])
-    return m
+LIST_BLOCK = 256  # rows of a neighbour list that one thread builds into one segment
 
 
 @nb.njit(cache=True)
-def _append_within(i, xi, zi, bpos, lo, hi, r2max, same, period, nbr, c):
-    """Append to row i of ``nbr``, from count c, the particles lo..hi-1 of set B within
-    sqrt(r2max) of (xi, zi) (j != i where ``same``); returns the new count.  The append is
-    branchless: j is written at the count, which moves on by the comparison (about a third
-    of the candidates are accepted, so a branch would be mispredicted)."""
-    maxn = nbr.shape[1]
+def _append_within(i, xi, zi, bpos, lo, hi, r2max, same, period, index, cur, end):
+    """Append to ``index`` from position cur the particles lo..hi-1 of set B within
+    sqrt(r2max) of (xi, zi) (j != i where ``same``), writing only below ``end`` (the
+    segment's end; past it the candidates are still counted); returns the new position.
+    The append is branchless: j is written at the cursor, which moves on by the comparison
+    (about a third of the candidates are accepted, so a branch would be mispredicted)."""
     for j in range(lo, hi):
         if same is not None and j == i:
             continue
         dx = _wrap(xi - bpos[j, 0], period)
         dz = zi - bpos[j, 1]
-        if c < maxn:
-            nbr[i, c] = j
-        c += dx * dx + dz * dz < r2max
-    return c
+        if cur < end:
+            index[cur] = j
+        cur += dx * dx + dz * dz < r2max
+    return cur
+
+
+@nb.njit(cache=True)
+def list_block_needs(rows, n_valid, n, mean, need):
+    """Entries (estimated) of each block of LIST_BLOCK rows for the next build: the counts of
+    the rows built last time (rows[:n_valid]); ``mean`` for each row beyond them."""
+    nblocks = (n + LIST_BLOCK - 1) // LIST_BLOCK
+    for b in range(nblocks):
+        t = 0.0
+        for i in range(b * LIST_BLOCK, min((b + 1) * LIST_BLOCK, n)):
+            t += rows[i, 1] if i < n_valid else mean
+        need[b] = int(t)
+    return nblocks
 
 
 @nb.njit(cache=True, parallel=True)
-def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, nbr, count):
-    """nbr[i, :count[i]] = the particles j of set B within ``radius`` of particle i of
-    set A (j != i when ``same`` is given), gathered from the 3 x 3 cells around i's cell:
-    the three cells of a row are one contiguous range of the sorted set B.  Returns the
-    largest count; a count above nbr.shape[1] means the list overflowed (_append_within)."""
+def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, offsets, index, rows, need):
+    """Compressed rows of the particles j of set B within ``radius`` of each particle i of set
+    A (j != i when ``same`` is given): index[rows[i, 0] : rows[i, 0] + rows[i, 1]], gathered
+    from the 3 x 3 cells around i's cell.  Without periodicity (``period`` None) the three
+    cells of a row are one contiguous range of the sorted set B; in a domain periodic in x
+    the columns wrap and each cell is scanned apart.  Block b of LIST_BLOCK rows is built
+    by one thread into index[offsets[b] : offsets[b + 1]]; need[b] gets the entries it
+    found.  Returns whether a block overflowed its segment (its rows are counted all the
+    same; the caller resizes the segments by ``need`` and builds again)."""
     r2max = radius * radius
-    for i in nb.prange(apos.shape[0]):
-        xi = apos[i, 0]
-        zi = apos[i, 1]
-        c = 0
-        for dzc in range(-1, 2):
-            lo, hi = _row_range(bstart, acell[i], dzc, ncx, ncz)
-            c = _append_within(i, xi, zi, bpos, lo, hi, r2max, same, None, nbr, c)
-        count[i] = c
-    return _largest(count)
-
-
-@nb.njit(cache=True, parallel=True)
-def build_neighbour_list_periodic(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, nbr, count):
-    """build_neighbour_list in a domain periodic in x with the given period (m): the
-    columns of cells wrap, so each of the 3 x 3 cells is scanned apart."""
-    r2max = radius * radius
-    for i in nb.prange(apos.shape[0]):
-        xi = apos[i, 0]
-        zi = apos[i, 1]
-        cx = acell[i] % ncx
-        cz = acell[i] // ncx
-        c = 0
-        for dzc in range(-1, 2):
-            rz = cz + dzc
-            if rz < 0 or rz >= ncz:
-                continue
-            for dxc in range(-1, 2):
-                cell = rz * ncx + (cx + dxc + ncx) % ncx
-                c = _append_within(i, xi, zi, bpos, bstart[cell], bstart[cell + 1], r2max, same, period, nbr, c)
-        count[i] = c
-    return _largest(count)
+    n = apos.shape[0]
+    nblocks = (n + LIST_BLOCK - 1) // LIST_BLOCK
+    for b in nb.prange(nblocks):
+        cur = offsets[b]
+        end = offsets[b + 1]
+        for i in range(b * LIST_BLOCK, min((b + 1) * LIST_BLOCK, n)):
+            xi = apos[i, 0]
+            zi = apos[i, 1]
+            first = cur
+            if period is None:
+                for dzc in range(-1, 2):
+                    lo, hi = _row_range(bstart, acell[i], dzc, ncx, ncz)
+                    cur = _append_within(i, xi, zi, bpos, lo, hi, r2max, same, None, index, cur, end)
+            else:
+                cx = acell[i] % ncx
+                cz = acell[i] // ncx
+                for dzc in range(-1, 2):
+                    rz = cz + dzc
+                    if rz < 0 or rz >= ncz:
+                        continue
+                    for dxc in range(-1, 2):
+                        cell = rz * ncx + (cx + dxc + ncx) % ncx
+                        cur = _append_within(i, xi, zi, bpos, bstart[cell], bstart[cell + 1], r2max, same, period,
+                                             index, cur, end)
+            rows[i, 0] = first
+            rows[i, 1] = cur - first
+        need[b] = cur - offsets[b]
+    overflow = False
+    for b in range(nblocks):
+        overflow |= need[b] > offsets[b + 1] - offsets[b]
+    return overflow
 
 
 @nb.njit(cache=True, parallel=True)
@@ -159,8 +171,8 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
         a12 = 0.0
         a21 = 0.0
         a22 = 0.0
-        for n in range(ffn[i]):
-            j = ff[i, n]
+        for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
+            j = ff[n]
             if fphase[j] != fphase[i]:
                 continue
             dx = _wrap(xi - fpos[j, 0], period)
@@ -173,8 +185,8 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             a12 -= t[3]
             a21 -= t[4]
             a22 -= t[5]
-        for n in range(fsn[i]):
-            j = fs[i, n]
+        for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
+            j = fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -303,8 +315,8 @@ def continuity_pass(
             ha, hb = _hydrostatic_slopes(rhoi, hydro_t[phi])
         div = 0.0
         diff = 0.0
-        for n in range(ffn[i]):
-            j = ff[i, n]
+        for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
+            j = ff[n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -313,8 +325,8 @@ def continuity_pass(
                                             rho_grad, hydro_t, ha, hb, gx, gz, eta2)
             div += dv
             diff += df
-        for n in range(fsn[i]):
-            j = fs[i, n]
+        for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
+            j = fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -379,8 +391,8 @@ def wall_pass(
         sp1 = 0.0
         su1 = 0.0
         sv1 = 0.0
-        for n in range(sfn[k]):
-            j = sf[k, n]
+        for n in range(sfn[k, 0], sfn[k, 0] + sfn[k, 1]):
+            j = sf[n]
             dx = _wrap(xw - fpos[j, 0], period)
             dz = zw - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -450,8 +462,8 @@ def momentum_pass(
         ci = c0_t[phi]
         ax = 0.0
         az = 0.0
-        for n in range(ffn[i]):
-            j = ff[i, n]
+        for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
+            j = ff[n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -460,8 +472,8 @@ def momentum_pass(
                                           fmass, fphase, c0_t, alpha, mu_t, h, eta2)
             ax += px
             az += pz
-        for n in range(fsn[i]):
-            j = fs[i, n]
+        for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
+            j = fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -504,8 +516,8 @@ def fused_pass(
         diff = 0.0
         ax = 0.0
         az = 0.0
-        for n in range(ffn[i]):
-            j = ff[i, n]
+        for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
+            j = ff[n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -518,8 +530,8 @@ def fused_pass(
                                           fmass, fphase, c0_t, alpha, mu_t, h, eta2)
             ax += px
             az += pz
-        for n in range(fsn[i]):
-            j = fs[i, n]
+        for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
+            j = fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -538,12 +550,21 @@ def fused_pass(
 
 
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
-def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubic, w_dx, coeff, dt, period, shift_out):
+def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubic, w_dx, coeff, dt, surface, period,
+                  shift_out):
     """Particle shifting of Lind et al. (2012), J. Comput. Phys. 231, 1499, eqs. 7-8 with the
     tensile term of Monaghan (2000): dr_i = -A h |u_i| dt grad C_i, grad C_i = sum_j
     (1 + 0.2 (W_ij / W(dx))^4) grad_i W_ij V_j over fluid and solid neighbours (a wall fills
     the support as fluid would: no drift towards it), A = ``coeff``.  Buffer particles are not
-    shifted.  Into shift_out (m); the caller moves the particles."""
+    shifted.  Into shift_out (m); the caller moves the particles.
+
+    ``surface`` (None: no free surface, pruned at compile time) is the free-surface treatment
+    of Lind et al. (2012), section 3.2: a particle whose divergence of position
+    div r_i = -sum_j r_ij . grad_i W_ij V_j (2 in 2D with a full support) is below ``surface``
+    lies at the free surface, where the concentration falls for want of neighbours, not from
+    disorder; it shifts only along the surface: the shift's component along the surface
+    normal n_i = -sum_j grad_i W_ij V_j / |...| (the plain kernel gradient, pointing out of
+    the fluid) is removed, so the surface neither spreads outwards nor is pulled in."""
     inv_h = 1.0 / h
     for i in nb.prange(fpos.shape[0]):
         shift_out[i, 0] = 0.0
@@ -554,28 +575,50 @@ def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubi
         zi = fpos[i, 1]
         gx = 0.0
         gz = 0.0
-        for n in range(ffn[i]):
-            j = ff[i, n]
+        nx = 0.0
+        nz = 0.0
+        divr = 0.0
+        for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
+            j = ff[n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
             q = np.sqrt(r2) * inv_h
             t = kernel_w(q, h, cubic) / w_dx
             t2 = t * t
-            s = (1.0 + 0.2 * t2 * t2) * kernel_f(q, h, cubic) * fvol[j]
+            fv = kernel_f(q, h, cubic) * fvol[j]
+            s = (1.0 + 0.2 * t2 * t2) * fv
             gx += s * dx
             gz += s * dz
-        for n in range(fsn[i]):
-            j = fs[i, n]
+            if surface is not None:
+                nx += fv * dx
+                nz += fv * dz
+                divr -= fv * r2
+        for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
+            j = fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
             q = np.sqrt(r2) * inv_h
             t = kernel_w(q, h, cubic) / w_dx
             t2 = t * t
-            s = (1.0 + 0.2 * t2 * t2) * kernel_f(q, h, cubic) * svol[j]
+            fv = kernel_f(q, h, cubic) * svol[j]
+            s = (1.0 + 0.2 * t2 * t2) * fv
             gx += s * dx
             gz += s * dz
+            if surface is not None:
+                nx += fv * dx
+                nz += fv * dz
+                divr -= fv * r2
+        if surface is not None and divr < surface:
+            nn = np.sqrt(nx * nx + nz * nz)
+            if nn > 0.0:
+                # grad_i W_ij = F r_ij with F < 0 points from i to j (into the fluid): -(nx, nz) points out
+                ex = -nx / nn
+                ez = -nz / nn
+                gn = gx * ex + gz * ez
+                gx -= gn * ex
+                gz -= gn * ez
         d = coeff * h * np.sqrt(fvel[i, 0] * fvel[i, 0] + fvel[i, 1] * fvel[i, 1]) * dt
         shift_out[i, 0] = -d * gx
         shift_out[i, 1] = -d * gz
@@ -601,8 +644,8 @@ def solid_force_pass(
         zw = spos[k, 1]
         fx = 0.0
         fz = 0.0
-        for n in range(sfn[k]):
-            i = sf[k, n]
+        for n in range(sfn[k, 0], sfn[k, 0] + sfn[k, 1]):
+            i = sf[n]
             dx = _wrap(fpos[i, 0] - xw, period)  # r_iw
             dz = fpos[i, 1] - zw
             r2 = dx * dx + dz * dz

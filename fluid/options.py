@@ -33,7 +33,9 @@ class FluidOptions:
     "two_pass", the paper's velocity-Verlet (eqs. 12-16: continuity at n + 1/2, momentum at
     n + 1, two neighbour loops), or "one_pass" (both in one fused loop; integrator.py);
     shifting: None, or the coefficient A of Lind et al. (2012)'s particle shifting after each
-    step (equations.shifting_pass; no free-surface treatment: for flows without one).
+    step (equations.shifting_pass); shifting_surface: None (no free surface) or the
+    divergence of position below which a particle counts as at the free surface and shifts
+    only along it (Lind et al. 2012; 1.5 in 2D, where a full support gives 2).
     """
 
     dx: float
@@ -52,6 +54,7 @@ class FluidOptions:
     periodic_x: tuple[float, float] | None = None
     scheme: str = "two_pass"
     shifting: float | None = None
+    shifting_surface: float | None = None
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dx) and self.dx > 0):
@@ -73,6 +76,9 @@ class FluidOptions:
         if self.shifting is not None and not (0 < self.shifting <= 10 and math.isfinite(self.shifting)):
             raise ValueError(f"shifting: the coefficient A of Lind et al. (2012) must be in (0, 10] (they use 2), "
                              f"got {self.shifting}")
+        if self.shifting_surface is not None and not (0 < self.shifting_surface < 2):
+            raise ValueError(f"shifting_surface: the free surface's threshold on div r must be in (0, 2) (2 is a "
+                             f"full support in 2D; Lind et al. 2012 use 1.5), got {self.shifting_surface}")
         if self.scheme not in SCHEMES:
             raise ValueError(f"scheme: must be one of {SCHEMES}, got {self.scheme!r}")
         if self.wall_shear == "artificial":

@@ -47,7 +47,7 @@ class ParticleSet:
     acc: np.ndarray = field(default=None)  # type: ignore[assignment]
     drho: np.ndarray = field(default=None)  # type: ignore[assignment]
     p: np.ndarray = field(default=None)  # type: ignore[assignment]
-    body_xy: np.ndarray = field(default=None)  # type: ignore[assignment]
+    body_xy: np.ndarray | None = None  # solid sets only (None for a set of fluid and buffer particles)
     vol: np.ndarray = field(default=None)  # type: ignore[assignment]
     pvol2: np.ndarray = field(default=None)  # type: ignore[assignment]
     owner: np.ndarray = field(default=None)  # type: ignore[assignment]
@@ -65,8 +65,8 @@ class ParticleSet:
             self.drho = np.zeros(n)
         if self.p is None:
             self.p = np.zeros(n)
-        if self.body_xy is None:
-            self.body_xy = np.zeros((n, 2))
+        if self.body_xy is None and np.any((self.kind != KIND_FLUID) & (self.kind != KIND_BUFFER)):
+            self.body_xy = np.zeros((n, 2))  # solids only: a particle's place in its group's body frame
         if self.vol is None:
             self.vol = np.divide(self.mass, self.rho, out=np.zeros(n), where=self.rho > 0)
         if self.pvol2 is None:
@@ -74,7 +74,7 @@ class ParticleSet:
         if self.owner is None:
             self.owner = np.full(n, NO_GROUP, dtype=np.int32)
         for name in ("vel", "acc", "body_xy"):
-            if getattr(self, name).shape != (n, 2):
+            if getattr(self, name) is not None and getattr(self, name).shape != (n, 2):
                 raise ValueError(f"{name}: expected shape ({n}, 2), got {getattr(self, name).shape}")
         for name in ("rho", "mass", "phase", "kind", "group", "ident", "drho", "p", "vol", "pvol2", "owner"):
             if getattr(self, name).shape != (n,):
@@ -85,8 +85,8 @@ class ParticleSet:
         return int(self.pos.shape[0])
 
     def array_names(self) -> tuple[str, ...]:
-        names = ("pos", "vel", "acc", "rho", "drho", "p", "mass", "phase", "kind", "group", "ident", "body_xy", "vol",
-                 "pvol2", "owner")
+        names = ("pos", "vel", "acc", "rho", "drho", "p", "mass", "phase", "kind", "group", "ident", "vol", "pvol2",
+                 "owner") + (() if self.body_xy is None else ("body_xy",))
         if self.pos_start is None:
             return names
         return names + ("pos_start", "vel_start", "rho_start")
@@ -155,7 +155,10 @@ class ParticleSet:
 
     @classmethod
     def empty(cls) -> "ParticleSet":
-        return cls.build(np.zeros((0, 2)), rho=1000.0, vol=0.0, kind=KIND_WALL)
+        """A set of no particles, as a solid set (with its body frame)."""
+        out = cls.build(np.zeros((0, 2)), rho=1000.0, vol=0.0, kind=KIND_WALL)
+        out.body_xy = np.zeros((0, 2))
+        return out
 
     @classmethod
     def build(

@@ -18,11 +18,12 @@ import numpy as np
 from .cells import CellGrid, bin_and_sort, gather_rows, max_displacement_sq
 from .eos import phase_tables, pressure_from_density
 from .equations import (
+    LIST_BLOCK,
     build_neighbour_list,
-    build_neighbour_list_periodic,
     continuity_pass,
     density_gradient_pass,
     fused_pass,
+    list_block_needs,
     momentum_pass,
     reduce_group_forces,
     shifting_pass,
@@ -100,11 +101,11 @@ class CellList:
     def __init__(self, grid: CellGrid, n: int, capacity: int | None = None) -> None:
         self.grid = grid
         cap = max(n, capacity or n)
-        self.start = np.zeros(grid.n_cells + 1, dtype=np.int64)
-        self._cell = np.zeros(cap, dtype=np.int64)
-        self._cell_of = np.zeros(cap, dtype=np.int64)
-        self._order = np.zeros(cap, dtype=np.int64)
-        self._fill = np.zeros(grid.n_cells, dtype=np.int64)
+        self.start = np.zeros(grid.n_cells + 1, dtype=np.int32)  # int32: 2^31 particles and cells are far off
+        self._cell = np.zeros(cap, dtype=np.int32)
+        self._cell_of = np.zeros(cap, dtype=np.int32)
+        self._order = np.zeros(cap, dtype=np.int32)
+        self._fill = np.zeros(grid.n_cells, dtype=np.int32)
         self.cell = self._cell[:n]
 
     def resize(self, n: int) -> None:
@@ -125,37 +126,72 @@ class CellList:
 
 
 class NeighbourList:
-    """Verlet list of set A's neighbours in set B: ``index[i, :count[i]]``; grows on overflow.
-    ``index`` and ``count`` are views of storage of ``capacity`` rows, resized with set A."""
+    """Verlet list of set A's neighbours in set B in compressed rows: particle i's neighbours
+    are ``index[rows[i, 0] : rows[i, 0] + rows[i, 1]]``.  ``rows`` is a view of storage of
+    ``capacity`` rows, resized with set A.  A build writes each block of LIST_BLOCK rows into
+    its own segment of ``index``, sized from the counts of the last build plus SLACK; a block
+    that outgrows its segment is counted all the same and the build repeated with segments
+    of the counted size (the first build always is: no counts yet).  ``index`` is
+    reallocated (HEADROOM above the segments' total) only when the segments outgrow it, or
+    need less than a quarter of it."""
 
-    def __init__(self, n: int, width: int, capacity: int | None = None) -> None:
+    SLACK = 0.05  # a segment's room beyond the entries its block had at the last build
+    SLACK_ENTRIES = 16
+    HEADROOM = 1.1  # index is allocated this much above the segments' total, so it is rarely reallocated
+
+    def __init__(self, n: int, capacity: int | None = None) -> None:
         self._cap = max(n, capacity or n)
-        self._index = np.zeros((self._cap, max(width, 1)), dtype=np.int32)
-        self._count = np.zeros(self._cap, dtype=np.int64)
+        blocks = -(-self._cap // LIST_BLOCK)
+        self._rows = np.zeros((self._cap, 2), dtype=np.int32)
+        self._offsets = np.zeros(blocks + 1, dtype=np.int64)
+        self._need = np.zeros(blocks, dtype=np.int64)
+        self.index = np.zeros(0, dtype=np.int32)
+        self.n_built = 0  # rows of the last build (their counts size the next one's segments)
+        self.n_retries = 0  # builds repeated because a block outgrew its segment
         self.resize(n)
 
-    def resize(self, n: int, width: int | None = None) -> None:
-        """Rows for n particles of set A; storage of ``width`` columns where given."""
-        if width is not None and width != self._index.shape[1]:
-            self._index = np.zeros((self._cap, width), dtype=np.int32)
-        self.index = self._index[:n]
-        self.count = self._count[:n]
+    def resize(self, n: int) -> None:
+        """Rows for n particles of set A."""
+        self.rows = self._rows[:n]
+
+    def reserve(self, entries: int) -> None:
+        """``index`` of exactly ``entries`` (a checkpoint's list restored over a list of another size)."""
+        if self.index.shape[0] != entries:
+            self.index = np.zeros(entries, dtype=np.int32)
+
+    @property
+    def entries(self) -> int:
+        """Neighbours listed (the sum of the row counts)."""
+        return int(self.rows[:, 1].sum())
+
+    def _segments(self, n: int, exact: bool) -> None:
+        """offsets of each block's segment for n rows: from the need of the build just tried
+        (``exact``) or from the last build's counts, plus the slack; index grown to fit."""
+        if exact:
+            blocks = -(-n // LIST_BLOCK)
+        else:
+            mean = float(self._rows[: self.n_built, 1].mean()) if self.n_built else 0.0
+            blocks = list_block_needs(self._rows, min(self.n_built, n), n, mean, self._need)
+        need = self._need[:blocks]
+        self._offsets[0] = 0
+        np.cumsum(need + (need * self.SLACK).astype(np.int64) + self.SLACK_ENTRIES, out=self._offsets[1: blocks + 1])
+        total = int(self._offsets[blocks])
+        if total >= 2**31:
+            raise MemoryError(f"neighbour list: {total} entries do not fit int32 rows")
+        if total > self.index.shape[0] or total < self.index.shape[0] // 4:
+            self.index = np.zeros(int(total * self.HEADROOM), dtype=np.int32)
 
     def build(self, a: ParticleSet, a_cells: CellList, b: ParticleSet, b_cells: CellList, radius: float,
               same: bool, period: float | None) -> None:
         g = a_cells.grid
         flag = 1 if same else None
         self.resize(a.n)
-        while True:
-            if period is None:
-                m = build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag,
-                                         self.index, self.count)
-            else:
-                m = build_neighbour_list_periodic(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius,
-                                                  flag, period, self.index, self.count)
-            if m <= self.index.shape[1]:
-                return
-            self.resize(a.n, int(m * 1.25) + 4)
+        self._segments(a.n, exact=False)
+        while build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag, period,
+                                   self._offsets, self.index, self.rows, self._need):
+            self.n_retries += 1
+            self._segments(a.n, exact=True)
+        self.n_built = a.n
 
 
 class Neighbourhood:
@@ -173,10 +209,9 @@ class Neighbourhood:
         cap = fluid.capacity
         self.fcells = CellList(grid, fluid.n, cap)
         self.scells = CellList(grid, solid.n)
-        width = int(np.pi * (self.radius / np.sqrt(max(fluid.vol.max(initial=0.0), 1e-300))) ** 2 * 1.3) + 8
-        self.ff = NeighbourList(fluid.n, width, cap)
-        self.fs = NeighbourList(fluid.n, width // 2, cap)
-        self.sf = NeighbourList(solid.n, width)
+        self.ff = NeighbourList(fluid.n, cap)
+        self.fs = NeighbourList(fluid.n, cap)
+        self.sf = NeighbourList(solid.n)
         self._fref = np.zeros((cap, 2))
         self.fref = self._fref[: fluid.n]
         self.sref = np.zeros((solid.n, 2))
@@ -250,6 +285,8 @@ class FluidSolver:
         self.opt = options
         self.fluid = fluid
         self.solid = solid
+        if solid.body_xy is None:  # a solid set built of fluid kinds only (no solid at all): still a body frame
+            solid.body_xy = np.zeros((solid.n, 2))
         self.domain_lo = (float(domain_lo[0]), float(domain_lo[1]))
         self.domain_hi = (float(domain_hi[0]), float(domain_hi[1]))
         if not (self.domain_hi[0] > self.domain_lo[0] and self.domain_hi[1] > self.domain_lo[1]):
@@ -428,18 +465,18 @@ class FluidSolver:
         f, s, nb_ = self.fluid, self.solid, self.nbh
         h, cubic = self.opt.h, self.cubic
         if self.rho_grad is not None:
-            density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.count,
-                                  s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.count, h, cubic, self.period, self.rho_grad)
+            density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
+                                  s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.rows, h, cubic, self.period, self.rho_grad)
         continuity_pass(
-            f.pos, f.vel, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.count,
-            s.pos, s.vel, s.vol, nb_.fs.index, nb_.fs.count,
+            f.pos, f.vel, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
+            s.pos, s.vel, s.vol, nb_.fs.index, nb_.fs.rows,
             h, cubic, self.c0_t, self.delta, self.rho_grad, self.hydro_t, self.gx, self.gz, self.period, f.drho,
         )
 
     def _walls(self) -> None:
         f, s, nb_ = self.fluid, self.solid, self.nbh
         wall_pass(
-            s.pos, s.vel, s.acc, s.phase, s.vol, nb_.sf.index, nb_.sf.count,
+            s.pos, s.vel, s.acc, s.phase, s.vol, nb_.sf.index, nb_.sf.rows,
             f.pos, f.vel, f.rho, f.p, f.phase,
             self.opt.h, self.cubic, self.gx, self.gz, self.rho0_t, self.b_t, self.gamma_t, self.pb_t, self.two_phase,
             self.period, s.rho, s.p, s.mass, self.wall_rho, self.wall_p, self.wall_ghost, self.wall_mass,
@@ -449,8 +486,8 @@ class FluidSolver:
     def _momentum(self) -> None:
         f, s, nb_ = self.fluid, self.solid, self.nbh
         momentum_pass(
-            f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.count,
-            s.pos, s.vel, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index, nb_.fs.count,
+            f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
+            s.pos, s.vel, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index, nb_.fs.rows,
             self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.mu_t, self.wall_lam, self.period,
             f.acc,
         )
@@ -461,13 +498,13 @@ class FluidSolver:
         f, s, nb_ = self.fluid, self.solid, self.nbh
         h, cubic = self.opt.h, self.cubic
         if self.rho_grad is not None:
-            density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.count,
-                                  s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.count, h, cubic, self.period,
+            density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
+                                  s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.rows, h, cubic, self.period,
                                   self.rho_grad)
         fused_pass(
-            f.pos, f.vel, f.rho, f.vol, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.count,
+            f.pos, f.vel, f.rho, f.vol, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
             s.pos, s.vel, s.vol, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index,
-            nb_.fs.count, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.delta, self.rho_grad, self.hydro_t, self.mu_t,
+            nb_.fs.rows, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.delta, self.rho_grad, self.hydro_t, self.mu_t,
             self.wall_lam, self.period, f.drho, f.acc,
         )
         if self.open_boundaries:
@@ -479,7 +516,7 @@ class FluidSolver:
         f, s, nb_ = self.fluid, self.solid, self.nbh
         solid_force_pass(
             s.pos, s.vel, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, s.group, nb_.sf.index,
-            nb_.sf.count,
+            nb_.sf.rows,
             f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase,
             self.opt.h, self.cubic, self.mu_t, self.wall_lam, self.period, self.solid_force,
         )
@@ -576,8 +613,9 @@ class FluidSolver:
         """Particle shifting where asked, loads on the groups, the clock and the statistics."""
         if self.shift is not None:
             f, s, nb_ = self.fluid, self.solid, self.nbh
-            shifting_pass(f.pos, f.vel, f.vol, f.kind, nb_.ff.index, nb_.ff.count, s.pos, s.vol, nb_.fs.index,
-                          nb_.fs.count, self.opt.h, self.cubic, self.w_dx, self.opt.shifting, dt, self.period,
+            shifting_pass(f.pos, f.vel, f.vol, f.kind, nb_.ff.index, nb_.ff.rows, s.pos, s.vol, nb_.fs.index,
+                          nb_.fs.rows, self.opt.h, self.cubic, self.w_dx, self.opt.shifting, dt, self.opt.shifting_surface,
+                          self.period,
                           self.shift)
             apply_shift(f.pos, self.shift)
         self._forces()

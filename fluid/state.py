@@ -11,7 +11,7 @@ arrays, so the restored step runs the same floating-point operations in the same
 and reproduces the original step to the last bit.
 
 Saving into an existing ``FluidState`` (``save_state(into=state)``) and restoring reuse
-its buffers: no allocation, unless a Verlet list has grown in width between the two.
+its buffers: no allocation, unless a Verlet list has been reallocated between the two.
 The neighbourhood's arrays change only when the lists are rebuilt, and each build has a
 unique ``generation``: a save into a state of the same build, and a restore onto the
 same build, skip them (about 70 % of the bytes), so repeating a step between rebuilds
@@ -70,7 +70,7 @@ def _live_arrays(solver, neighbourhood: bool = True) -> dict[str, np.ndarray]:
     for name in ("ff", "fs", "sf"):
         lst = getattr(nbh, name)
         out[f"{name}.index"] = lst.index
-        out[f"{name}.count"] = lst.count
+        out[f"{name}.rows"] = lst.rows
     out["fref"] = nbh.fref
     out["sref"] = nbh.sref
     return out
@@ -106,11 +106,10 @@ def restore(solver, state: FluidState) -> None:
     if n_fluid != solver.fluid.n:  # open boundaries created or deleted particles since the checkpoint
         solver.resize_fluid(n_fluid)
     if not same_build:
-        for name in ("ff", "fs", "sf"):  # a list that grew since the checkpoint gets the saved width back
-            lst = getattr(nbh, name)
-            saved = state.arrays[f"{name}.index"]
-            if lst.index.shape != saved.shape:
-                lst.resize(saved.shape[0], saved.shape[1])
+        for name in ("ff", "fs", "sf"):  # a list reallocated since the checkpoint gets the saved size back
+            saved = state.arrays.get(f"{name}.index")
+            if saved is not None:
+                getattr(nbh, name).reserve(saved.shape[0])
     live = _live_arrays(solver, not same_build)
     if not live.keys() <= state.arrays.keys():
         raise ValueError(f"state: made by a solver of another layout (arrays {sorted(set(live) ^ set(state.arrays))}): "

@@ -30,8 +30,8 @@ from .fields import enclosed_cavities
 from .params import require
 from .plots import curves, particles
 from .numerics import Numerics, wall_layers_needed
-from .pressure_analysis import (NOISE_CUTOFF, RMS_WINDOW, dominant_period, first_peak, front_arrival, noise_rms,
-                                rms_against, smoothed)
+from .pressure_analysis import (FRONT_WINDOW, NOISE_CUTOFF, RMS_WINDOW, dominant_period, first_peak, front_arrival,
+                                front_rms_rel, noise_rms, rms_against, smoothed)
 from .registry import Study
 from .tank import water_in_box
 
@@ -232,6 +232,11 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
     t_arr = front_arrival(ts, s["front"], p.tank, p.dx)
     figures: dict = {"front_arrival_t": t_arr, "front_arrival_definition":
                      "first t* at which a particle within 2 dx of the bed comes within dx of the right wall's face",
+                     "front_rms_rel_vs_trixiparticles_wcsph400": front_rms_rel(
+                         ts, s["front"] / p.H, load_reference("trixiparticles_wcsph400_front.csv")),
+                     "front_rms_definition": (f"rms of (x - x_ref) / x_ref of the surge front over t* in "
+                                              f"{list(FRONT_WINDOW)} (before the right wall), against "
+                                              "TrixiParticles' largest fluid x on the same column"),
                      "rms_definition": (f"rms of P/(rho g H) - reference over t* in {list(RMS_WINDOW)}, the probe "
                                         "read unfiltered every 0.01 t*, the reference interpolated linearly (0 "
                                         "before its first point)"),

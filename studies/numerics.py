@@ -16,6 +16,7 @@ MIN_DX = 1e-5  # m
 MIN_C0_FACTOR = 10.0
 REFUSED_C0_FACTOR = 3.0  # Mach 0.47: density varies by 10 % and more  # c0 >= 10 sqrt(g d): Mach <= 0.14, density within about 1 % (Monaghan 1994)
 GAMMA_WATER = 7.0
+SHIFTING_SURFACE_DIVR = 1.5  # div r below which a particle is at the free surface (Lind et al. 2012; 2 inside, 2D)
 
 
 WALL_LAYERS_DEFAULT = 3  # the wall layers of a study that does not say (wave tanks, the column's box)
@@ -55,7 +56,8 @@ class Numerics:
     surface needs it), 0.1 rho g d for two (measured, see background_pressure).  mu_air: air's dynamic
     viscosity where mu is set (Pa s).  scheme: "two_pass" (the paper's eqs. 12-16) or
     "one_pass" (eqs. 3 and 4 in one neighbour loop, fluid.integrator).  shifting: None or the
-    coefficient of Lind et al. (2012)'s particle shifting (A = 2 theirs), where no free surface is.
+    coefficient of Lind et al. (2012)'s particle shifting (A = 2 theirs); in a one-phase scene with
+    a free surface its particles shift only along the surface (div r < SHIFTING_SURFACE_DIVR).
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
     scaled with, from the field DEPTH_FIELD), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a
@@ -115,9 +117,6 @@ class Numerics:
         require(self.phases == 2 or not self.p_background or not self.FREE_SURFACE, "p_background",
                 "a one-phase scene has a free surface at p = 0, which a background pressure would pull inwards; "
                 "set phases=2 or leave it out")
-        require(self.shifting is None or not self.FREE_SURFACE or self.phases == 2, "shifting",
-                "the particle shifting has no free-surface treatment: it would push a free surface's particles "
-                "outwards; use it where no free surface is (the cylinder) or with phases=2")
         require(self.mu_air >= 0 and math.isfinite(self.mu_air), "mu_air", f"must be >= 0 (Pa s), got {self.mu_air}")
         require(self.wall_shear != "laminar" or self.mu is None or self.mu > 0, "mu",
                 "wall_shear=laminar with mu = 0 is free slip: set mu > 0 (water: 1e-3 Pa s) or wall_shear=none")
@@ -209,6 +208,14 @@ class Numerics:
         """Water's dynamic viscosity (Pa s) in the laminar term: mu (None: no laminar term)."""
         return self.mu
 
+    @property
+    def shifting_surface(self) -> float | None:
+        """The free-surface threshold on div r of the shifting (fluid.equations.shifting_pass), where
+        the scene has a free surface: one phase and FREE_SURFACE."""
+        if self.shifting is None or not self.FREE_SURFACE or self.phases == 2:
+            return None
+        return SHIFTING_SURFACE_DIVR
+
     def velocity_scale(self, depth_scale: float) -> float:
         """The speed c0 is c0_factor times (m/s): sqrt(g d), a long wave's celerity, by default."""
         return math.sqrt(self.g * depth_scale)
@@ -250,4 +257,5 @@ class Numerics:
             mu = None if mu is None else mu + (self.mu_air,)
         return FluidOptions(dx=self.dx, phases=phases, h_factor=self.h_factor, kernel=self.kernel,
                             gravity=self.gravity, alpha=self.alpha, delta=self.delta, delta_form=self.delta_form,
-                            wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting)
+                            wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting,
+                            shifting_surface=self.shifting_surface)

@@ -30,6 +30,22 @@ def front_arrival(tstar: np.ndarray, front: np.ndarray, wall_x: float, tolerance
     return float(tstar[k - 1] + (target - f0) / (f1 - f0) * (tstar[k] - tstar[k - 1]))
 
 
+FRONT_WINDOW = (0.3, 2.2)  # t*: the dry-bed run of the surge front, before it reaches the right wall
+
+
+def front_rms_rel(tstar: np.ndarray, front: np.ndarray, ref: np.ndarray,
+                  window: tuple[float, float] = FRONT_WINDOW) -> float:
+    """rms of (x - x_ref) / x_ref of the surge front (any unit, the reference's) over the
+    window, both read every RMS_SPACING t* (linear interpolation); NaN if the run or the
+    reference stops before the window's start."""
+    lo, hi = window[0], min(window[1], float(tstar[-1]), float(ref[-1, 0]))
+    if hi <= lo:
+        return float("nan")
+    grid = np.arange(lo, hi + 1e-9, RMS_SPACING)
+    want = np.interp(grid, ref[:, 0], ref[:, 1])
+    return float(np.sqrt(np.mean(((np.interp(grid, tstar, front) - want) / want) ** 2)))
+
+
 def smoothed(tstar: np.ndarray, pstar: np.ndarray, width: float) -> np.ndarray:
     """The filter the peak figures are taken from: a running median over SPIKE_WIDTH t*
     (which removes contact spikes of a sample or two without moving a broad peak), then a

@@ -15,15 +15,20 @@ def _brute_pairs(a, b, radius, same):
     return [set(np.nonzero(row)[0].tolist()) for row in close]
 
 
+def _row(nl, i):
+    start, count = nl.rows[i]
+    return nl.index[start: start + count]
+
+
 def _listed(nl, i):
-    return set(nl.index[i, : nl.count[i]].tolist())
+    return set(_row(nl, i).tolist())
 
 
 def _pairs_within(nl, a, b, radius):
     """Pairs of the list closer than radius now (what a pass keeps)."""
     out = []
     for i in range(a.shape[0]):
-        js = nl.index[i, : nl.count[i]]
+        js = _row(nl, i)
         d = np.hypot(*(a[i] - b[js]).T) if js.size else np.zeros(0)
         out.append(set(js[d < radius].tolist()))
     return out
@@ -61,13 +66,28 @@ def test_verlet_lists_match_brute_force(seed):
 
 
 def test_list_grows_when_it_overflows():
-    pos = np.random.default_rng(3).uniform(0.0, 0.05, size=(400, 2))  # very dense
-    fluid = ParticleSet.build(pos, rho=1000.0, vol=1e-2, kind=KIND_FLUID)
-    grid = CellGrid.covering((-0.1, -0.1), (0.2, 0.2), 0.05)
+    """A set that gathers into a dense clump after a sparse first build: the blocks outgrow
+    the segments sized from the first build's counts, the build is repeated with the counted
+    sizes, and the rows are right, inside the index and disjoint."""
+    rng = np.random.default_rng(3)
+    sparse = rng.uniform(0.0, 1.0, size=(1000, 2))
+    fluid = ParticleSet.build(sparse, rho=1000.0, vol=1e-2, kind=KIND_FLUID)
+    grid = CellGrid.covering((-0.1, -0.1), (1.1, 1.1), 0.05)
     nbh = Neighbourhood(grid, fluid, ParticleSet.empty(), 0.045)
     nbh.rebuild(fluid, ParticleSet.empty())
-    assert nbh.ff.count.max() <= nbh.ff.index.shape[1]
-    assert nbh.ff.count.max() > 100
+    retries = nbh.ff.n_retries  # the first build has no counts to size its segments
+    fluid.pos[:] = rng.uniform(0.4, 0.5, size=(1000, 2))  # very dense: 100 and more neighbours each
+    nbh.rebuild(fluid, ParticleSet.empty())
+    assert nbh.ff.n_retries == retries + 1
+    assert nbh.ff.rows[:, 1].min() > 100
+    truth = _brute_pairs(fluid.pos, fluid.pos, nbh.radius, True)
+    assert all(_listed(nbh.ff, i) == truth[i] for i in range(1000))
+    start, count = nbh.ff.rows.T.astype(np.int64)
+    order = np.argsort(start)
+    assert (start[order][1:] >= (start + count)[order][:-1]).all()  # disjoint rows
+    assert (start + count).max() <= nbh.ff.index.shape[0]
+    nbh.rebuild(fluid, ParticleSet.empty())  # the same clump: the segments fit now
+    assert nbh.ff.n_retries == retries + 1
 
 
 def test_particle_outside_grid_is_reported():

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from studies.pressure_analysis import dominant_period, first_peak, front_arrival, noise_rms, rms_against
+from studies.pressure_analysis import dominant_period, first_peak, front_arrival, front_rms_rel, noise_rms, rms_against
 
 T = np.arange(0.0, 8.0, 0.002)  # t*, the study's probe spacing
 
@@ -25,6 +25,17 @@ def test_first_peak_is_the_first_of_two():
     p = 0.5 * np.exp(-(((T - 3.0) / 0.2) ** 2)) + 0.9 * np.exp(-(((T - 4.0) / 0.2) ** 2))
     value, t = first_peak(T, p, 2.0, 0.05)
     assert t == pytest.approx(3.0, abs=0.01) and value == pytest.approx(0.5, abs=0.01)
+
+
+def test_front_rms_rel_is_the_relative_error_over_the_dry_bed_run():
+    """A front 2 % ahead of the reference everywhere: 0.02, whatever the sampling; a run that
+    ends before the window's start has no figure; samples after t* = 2.2 (the wall) do not count."""
+    ref = np.column_stack([np.linspace(0.0, 2.5, 251), 2.0 + 1.3 * np.linspace(0.0, 2.5, 251) ** 2])
+    t = np.linspace(0.0, 3.0, 777)
+    front = 1.02 * np.interp(t, ref[:, 0], ref[:, 1])
+    front[t > 2.21] = 100.0  # after the window (and its last sample)
+    assert front_rms_rel(t, front, ref) == pytest.approx(0.02, rel=1e-3)
+    assert np.isnan(front_rms_rel(t[t < 0.2], front[t < 0.2], ref))
 
 
 def test_front_arrival_interpolates_between_samples():

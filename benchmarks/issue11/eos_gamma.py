@@ -1,0 +1,59 @@
+"""Issue 11: does water's Tait exponent move the dam break's P4 error after the second impact?
+
+    NUMBA_NUM_THREADS=1 python benchmarks/issue11/eos_gamma.py GAMMA OUT [KEY=VALUE ...]
+
+Runs the dam break (defaults, De Courcy's tank) with water's eq. 7 exponent set to GAMMA
+(7 is the paper's; TrixiParticles' validation of this case uses 1, a linear equation of
+state) and prints the P4 rms against De Courcy over t* 2-7 and its windows.
+"""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+import studies.numerics as numerics  # noqa: E402
+from fluid.eos import PhaseEOS  # noqa: E402
+from studies.runner import run_study  # noqa: E402
+from studies.tank import RHO_WATER  # noqa: E402
+
+
+def main() -> None:
+    gamma, out = float(sys.argv[1]), Path(sys.argv[2])
+    sets = dict(kv.split("=", 1) for kv in sys.argv[3:])
+    numerics.water_eos = lambda c0, pb=0.0: PhaseEOS(rho0=RHO_WATER, c0=c0, gamma=gamma, p_background=pb)
+    overrides = {k: json.loads(v) for k, v in sets.items()}
+    run_study("dam_break", overrides | {"dx": overrides.get("dx", 0.005)}, out, progress=False, overwrite=True)
+    s = json.loads((out / "summary.json").read_text())
+    print(f"gamma {gamma} {sets}:")
+    windows(out, float(overrides.get("H", 0.3)))
+    print(f"  summary p4_rms_vs_decourcy {s.get('p4_rms_vs_decourcy')}, front {s.get('front_arrival_t')}")
+
+
+def windows(out: Path, H: float) -> None:
+    """Print each sensor's rms against De Courcy over t* 2-7 and its windows 2-3, 3-6, 6-7."""
+    probes = np.genfromtxt(out / "probes.csv", delimiter=",", names=True)
+    t_scale = np.sqrt(H / 9.81)
+    ts = probes["time"] / t_scale
+    rows = {}
+    for k in range(1, 5):
+        ref = np.genfromtxt(ROOT / f"studies/reference_data/dam_break/decourcy2024_dsph_pressure_P{k}.csv",
+                            delimiter=",", names=True, comments="#")
+        p = probes[f"p{k}"] / (1000.0 * 9.81 * H)
+        rows[k] = []
+        for a, b in ((2, 7), (2, 3), (3, 6), (6, 7)):
+            tt = np.arange(a, b, 0.01)
+            e = np.interp(tt, ts, p) - np.interp(tt, ref["time"], ref[f"P{k}"])
+            rows[k].append(float(np.sqrt(np.mean(e * e))))
+    print("  rms vs De Courcy over t* 2-7, 2-3, 3-6, 6-7")
+    for k, r in rows.items():
+        print(f"  P{k} " + " ".join(f"{x:.3f}" for x in r))
+
+
+if __name__ == "__main__":
+    main()
