@@ -446,6 +446,8 @@ def update_particles(pos: np.ndarray, kind: np.ndarray, owner: np.ndarray, ident
         pos[new] -= table.width[spawn_owner, None] * table.normal[spawn_owner]
         kind[new] = KIND_BUFFER
         owner[new] = spawn_owner
+        if next_id + created > np.iinfo(ident.dtype).max:
+            raise OverflowError(f"ident: {next_id + created} particles created in all do not fit {ident.dtype}")
         ident[new] = np.arange(next_id, next_id + created, dtype=ident.dtype)
     return LifecycleStep(n_new, next_id + created, created, converted, deleted)
 

@@ -2,7 +2,7 @@
 
 A ``ParticleSet`` holds float64 positions (m), velocities (m/s),
 accelerations (m/s^2), density (kg/m^3), pressure (Pa) and mass (kg per metre
-of span, 2D), with int8 ``phase`` and ``kind`` and int32 ``group``.  The
+of span, 2D), with int8 ``phase`` and ``kind`` and int32 ``group`` and ``ident``.  The
 engine keeps two sets, fluid and solid (the named sets of SPHinXsys), so that
 each relation (fluid-fluid, fluid-solid, solid-fluid) gathers only the pairs
 that matter, and walls that never move are binned once.
@@ -187,7 +187,7 @@ class ParticleSet:
             phase=np.broadcast_to(np.asarray(phase, dtype=np.int8), (n,)).copy(),
             kind=np.full(n, kind, dtype=np.int8),
             group=np.broadcast_to(np.asarray(group, dtype=np.int32), (n,)).copy(),
-            ident=np.arange(first_ident, first_ident + n, dtype=np.int64),
+            ident=np.arange(first_ident, first_ident + n, dtype=np.int32),  # 2^31 ids: open boundaries check
         )
 
     @staticmethod

@@ -29,6 +29,21 @@ def wall_layers_needed(h_factor: float) -> int:
     return max(1, math.ceil(SUPPORT_FACTOR * h_factor - 0.5 - 1e-9))
 
 
+def default_wall_layers(h_factor: float) -> int:
+    """Wall layers a study builds when it is not told: as many as fill the kernel support of
+    h_factor (at least 3); 3 for a malformed h_factor, which the checks then refuse."""
+    finite = isinstance(h_factor, (int, float)) and math.isfinite(h_factor)
+    return max(3, wall_layers_needed(h_factor)) if finite else 3
+
+
+def check_wall_layers(layers: int) -> None:
+    """ParameterError unless 3 <= layers <= 10."""
+    require(layers >= 3, "wall_layers", "need at least 3 layers (the kernel support at h = 1.5 dx; more for a "
+            "larger h_factor, checked with the engine's options; leave it out to get what h needs)")
+    require(layers <= 10, "wall_layers", f"{layers} layers: 3 fill the kernel support, more than 10 only cost "
+            "particles")
+
+
 def max_h_factor(layers: int) -> float:
     """The largest h / dx that ``layers`` wall layers fill (the inverse of wall_layers_needed)."""
     return (layers + 0.5) / SUPPORT_FACTOR

@@ -36,7 +36,7 @@ from wavemaker import (
 
 from .params import ParameterError, ParameterWarning, parse_floats, require
 from .plots import curves, particles
-from .numerics import Numerics
+from .numerics import Numerics, check_wall_layers, default_wall_layers
 from .registry import Study
 from .tank import RHO_WATER
 
@@ -70,6 +70,8 @@ class Params(Numerics):
     damping_start None: the paper's beach alone absorbs the waves; x (m): a damping zone
     (FluidOptions.damping) from there to the beach's top, at up to ``damping_beta`` (1/s).
     hold_piston: the piston stays at rest (a tank of still water, which must stay still).
+    wall_layers: particle layers of the bed, the beach, its end wall and the piston (None: as many
+    as fill the kernel support, 3 at the paper's h = 1.5 dx, 4 at 2 dx).
     phases = 2: air ``air_height`` deep (the paper's d_a = 0.35 m) lies on the water from the
     piston to the beach, under a far-field open boundary (fluid.open_boundary: zero-gradient
     velocity, the air's reference density; air drawn in is replaced) one kernel support thick;
@@ -111,9 +113,13 @@ class Params(Numerics):
     theory_order: int = 20
     hold_piston: bool = False
     air_height: float = 0.35
+    wall_layers: int | None = None
 
     def __post_init__(self) -> None:
+        if self.wall_layers is None:
+            self.wall_layers = default_wall_layers(self.h_factor)
         super().__post_init__()
+        check_wall_layers(self.wall_layers)
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
         require(self.dx <= self.depth / 10, "dx", f"{self.dx} m is too coarse for d = {self.depth} m (need dx <= d/10)")
         require(self.H > 0, "H", f"the wave height must be positive (m), got {self.H}")
@@ -197,14 +203,14 @@ class Params(Numerics):
 
     @property
     def particle_estimate(self) -> float:
-        """Water over the flat bed and the beach (and the air above, for two phases), three wall
+        """Water over the flat bed and the beach (and the air above, for two phases), the wall
         layers along the bed, the beach's end wall and the piston (the solids carved out of the
         water are left in: an upper bound)."""
         top = self.depth + self.freeboard
         flat, run = self.flat_length, self.depth * self.beach_slope
         water = self.depth * (flat + 0.5 * run)
         bed_length = 0.5 + flat + math.hypot(top * self.beach_slope, top)
-        walls = 3 * self.dx * (bed_length + 2 * top)
+        walls = self.wall_layers * self.dx * (bed_length + 2 * top)
         air = 0.0
         if self.phases == 2:  # the layer and its open top's buffer over the flat bed and the beach
             a = self.air_height + 2 * self.h_factor * self.dx
@@ -351,8 +357,9 @@ def build_tank(p: Params, solids: tuple[TankSolid, ...] = (), gauge_skip: tuple[
         fluid = ParticleSet.concat([fluid, air])
         fluid.ident[:] = np.arange(fluid.n)
     top = p.depth + p.freeboard
-    walls = np.vstack([bed_walls(bed, dx, 3), lattice(x_end, -3 * dx, x_end + 3 * dx, top, dx)])
-    pist = lattice(-3 * dx, 0.0, 0.0, top, dx)
+    t = p.wall_layers * dx
+    walls = np.vstack([bed_walls(bed, dx, p.wall_layers), lattice(x_end, -t, x_end + t, top, dx)])
+    pist = lattice(-t, 0.0, 0.0, top, dx)
     sets = [ParticleSet.build(walls, rho=eos.rho0, vol=dx * dx, kind=KIND_WALL, first_ident=fluid.n),
             ParticleSet.build(pist, rho=eos.rho0, vol=dx * dx, kind=KIND_MOVING, group=PISTON_GROUP,
                               first_ident=fluid.n + walls.shape[0])]
@@ -369,7 +376,7 @@ def build_tank(p: Params, solids: tuple[TankSolid, ...] = (), gauge_skip: tuple[
         extra[f"{solid.name}_particle_spacing"] = list(spacing)
         extra[f"{solid.name}_particles"] = int(pts.shape[0])
     solid_set = ParticleSet.concat(sets)
-    solver = FluidSolver(fluid, solid_set, opt, (-0.6, -4 * dx), (x_end + 4 * dx, top + 0.7),
+    solver = FluidSolver(fluid, solid_set, opt, (-0.6, -t - dx), (x_end + t + dx, top + 0.7),
                          group_centres=centres, group_angles={g: 0.0 for g in centres},
                          open_boundaries=open_boundaries)
     if p.hold_piston:

@@ -34,7 +34,7 @@ def test_dam_break_rejects(values, field, tmp_path):
     ({"freeboard": 0.05}, "freeboard"),
     ({"envelope_spacing": -0.25}, "envelope_spacing"),
     ({"envelope_spacing": 3.0}, "envelope_spacing"),  # fewer than three gauges
-    ({"h_factor": 2.0}, "h_factor"),  # the tank's 3 wall layers fit h <= 1.75 dx
+    ({"h_factor": 2.0, "wall_layers": 3}, "wall_layers"),  # 3 wall layers fit h <= 1.75 dx
 ])
 def test_wave_tank_rejects(values, field, tmp_path):
     with pytest.raises((ParameterError, ValueError), match=field):

@@ -91,6 +91,18 @@ def test_envelope_recovers_the_generation_error_and_the_decay(tmp_path):
     assert "no envelope gauges" in _envelope(p, piston, stream, {"time": s["time"]}, tmp_path)["envelope"]
 
 
+def test_wall_layers_follow_the_kernel():
+    """The bed and the piston are as many layers deep as fill the support: 3 at h = 1.5 dx,
+    4 at h = 2 dx (or what wall_layers says)."""
+    for h, layers, want in ((1.5, None, 3), (2.0, None, 4), (1.5, 5, 5)):
+        p = Params(dx=0.02, h_factor=h, wall_layers=layers, hold_piston=True)
+        s = build(p).solver.solid
+        under = np.abs(s.pos[:, 0] - 3.01) < 0.005  # a column of the flat bed
+        piston = s.group == 0
+        rows = np.unique(np.round(s.pos[piston, 0] / p.dx, 3))
+        assert p.wall_layers == want and under.sum() == want and rows.size == want, (h, layers)
+
+
 def test_still_tank_starts_in_balance():
     """The wave tank's initial state is hydrostatic to within the free surface's kernel
     truncation: no fluid particle starts with |a| above 0.1 g (before issue 11 part 4 the

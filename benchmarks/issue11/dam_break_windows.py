@@ -1,10 +1,12 @@
-"""Issue 11: does water's Tait exponent move the dam break's P4 error after the second impact?
+"""Issue 11: where in time the dam break's wall-pressure error lies, for a variant.
 
-    NUMBA_NUM_THREADS=1 python benchmarks/issue11/eos_gamma.py GAMMA OUT [KEY=VALUE ...]
+    NUMBA_NUM_THREADS=1 python benchmarks/issue11/dam_break_windows.py OUT [gamma=G] [KEY=VALUE ...]
 
-Runs the dam break (defaults, De Courcy's tank) with water's eq. 7 exponent set to GAMMA
-(7 is the paper's; TrixiParticles' validation of this case uses 1, a linear equation of
-state) and prints the P4 rms against De Courcy over t* 2-7 and its windows.
+Runs the dam break (defaults, De Courcy's tank, dx = 0.005 unless set) into OUT with the
+study parameters KEY=VALUE and, with gamma=G, water's eq. 7 exponent set to G (7 is the
+paper's; TrixiParticles' validation of this case uses 1, a linear equation of state), and
+prints each sensor's rms against De Courcy over t* 2-7 and over 2-3 (first impact), 3-6
+(plateau) and 6-7 (after the second impact).
 """
 from __future__ import annotations
 
@@ -24,8 +26,9 @@ from studies.tank import RHO_WATER  # noqa: E402
 
 
 def main() -> None:
-    gamma, out = float(sys.argv[1]), Path(sys.argv[2])
-    sets = dict(kv.split("=", 1) for kv in sys.argv[3:])
+    out = Path(sys.argv[1])
+    sets = dict(kv.split("=", 1) for kv in sys.argv[2:])
+    gamma = float(sets.pop("gamma", 7.0))
     numerics.water_eos = lambda c0, pb=0.0: PhaseEOS(rho0=RHO_WATER, c0=c0, gamma=gamma, p_background=pb)
     overrides = {k: json.loads(v) for k, v in sets.items()}
     run_study("dam_break", overrides | {"dx": overrides.get("dx", 0.005)}, out, progress=False, overwrite=True)
