@@ -89,18 +89,24 @@ from fluid.solver import FluidSolver
 solver = FluidSolver(solver.fluid, solver.solid, replace(solver.opt, **engine), solver.domain_lo, solver.domain_hi)
 solver.t = saved["t"]
 times = {{}}
-def timed(name, fn):
+inner = {{}}  # the rebuild's parts: the cell sort of both sets and the three list builds
+def timed(name, fn, into=times):
     def run(*a, **k):
         t0 = time.perf_counter()
         out = fn(*a, **k)
-        times[name] = times.get(name, 0.0) + time.perf_counter() - t0
+        into[name] = into.get(name, 0.0) + time.perf_counter() - t0
         return out
     return run
 for name in ("_continuity", "_walls", "_momentum", "_fused", "_forces", "_rebuild", "_buffers"):
     setattr(solver, name, timed(name.strip("_"), getattr(solver, name)))
+for cells in (solver.nbh.fcells, solver.nbh.scells):
+    cells.build = timed("sort", cells.build, inner)
+for lst in (solver.nbh.ff, solver.nbh.fs, solver.nbh.sf):
+    lst.build = timed("lists", lst.build, inner)
 for _ in range(5):  # compile and warm
     solver.step(scene.dt)
 times.clear()
+inner.clear()
 b0 = solver.nbh.n_builds
 r0 = sum(getattr(solver.nbh, k).n_retries for k in ("ff", "fs", "sf"))
 t0 = time.perf_counter()
@@ -120,7 +126,7 @@ nbrs = (within(solver.nbh.ff, solver.fluid.pos, solver.fluid.pos)
         + within(solver.nbh.fs, solver.fluid.pos, solver.solid.pos)) / nf
 print(json.dumps({{"n_particles": n, "n_fluid": nf, "steps": {steps}, "wall_s": wall, "t0": saved["t"],
                   "rebuilds": solver.nbh.n_builds - b0,
-                  "list_retries": sum(getattr(solver.nbh, k).n_retries for k in ("ff", "fs", "sf")) - r0, "pass_s": times, "neighbours_per_fluid_particle": nbrs}}))
+                  "list_retries": sum(getattr(solver.nbh, k).n_retries for k in ("ff", "fs", "sf")) - r0, "pass_s": times, "rebuild_parts_s": inner, "neighbours_per_fluid_particle": nbrs}}))
 '''
 
 
@@ -145,7 +151,9 @@ def summarise(rows: list[dict]) -> dict:
             "rate_fluid_median": statistics.median(rate_f),
             "ns_per_particle_step": 1e9 / statistics.median(rate),
             "steps_per_rebuild": r0["steps"] / max(r0["rebuilds"], 1), "list_retries": r0.get("list_retries"),
-            "pass_share": shares}
+            "pass_share": shares,
+            "rebuild_parts_share": {k: statistics.median(r.get("rebuild_parts_s", {}).get(k, 0.0) / r["wall_s"]
+                                                         for r in rows) for k in ("sort", "lists")}}
 
 
 def compare(dx: float, steps: int, repeats: int, sets: dict, scheme: str) -> dict:
@@ -287,6 +295,8 @@ def main() -> int:
     for k, v in sorted(s["pass_share"].items(), key=lambda kv: -kv[1]):
         if v > 0:
             print(f"  {k:12s} {100 * v:5.1f} %")
+    parts = s["rebuild_parts_share"]
+    print(f"  of the rebuild: cell sort {100 * parts['sort']:.1f} %, list builds {100 * parts['lists']:.1f} % of the step")
     if args.json:
         with open(args.json, "a") as f:
             f.write(json.dumps({"dx": args.dx, "set": sets} | s) + "\n")
