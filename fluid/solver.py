@@ -127,7 +127,9 @@ class CellList:
 
 class NeighbourList:
     """Verlet list of set A's neighbours in set B in compressed rows: particle i's neighbours
-    are ``index[rows[i, 0] : rows[i, 0] + rows[i, 1]]``.  ``rows`` is a view of storage of
+    are ``index[rows[i, 0] : rows[i, 0] + rows[i, 1]]`` (rows in uint32: an unsigned loop index
+    spares the passes numba's negative-index check, which kept LLVM from vectorising them: the
+    pair passes ran 20-25 % slower with int32 rows).  ``rows`` is a view of storage of
     ``capacity`` rows, resized with set A.  A build writes each block of LIST_BLOCK rows into
     its own segment of ``index``, sized from the counts of the last build plus SLACK; a block
     that outgrows its segment is counted all the same and the build repeated with segments
@@ -136,13 +138,13 @@ class NeighbourList:
     need less than a quarter of it."""
 
     SLACK = 0.05  # a segment's room beyond the entries its block had at the last build
-    SLACK_ENTRIES = 16
+    SLACK_ENTRIES = 64  # and this many: a block of few entries (the walls' lists) grows by more than 5 %
     HEADROOM = 1.1  # index is allocated this much above the segments' total, so it is rarely reallocated
 
     def __init__(self, n: int, capacity: int | None = None) -> None:
         self._cap = max(n, capacity or n)
         blocks = -(-self._cap // LIST_BLOCK)
-        self._rows = np.zeros((self._cap, 2), dtype=np.int32)
+        self._rows = np.zeros((self._cap, 2), dtype=np.uint32)  # unsigned: no negative-index check in the passes
         self._offsets = np.zeros(blocks + 1, dtype=np.int64)
         self._need = np.zeros(blocks, dtype=np.int64)
         self.index = np.zeros(0, dtype=np.int32)
@@ -177,7 +179,7 @@ class NeighbourList:
         np.cumsum(need + (need * self.SLACK).astype(np.int64) + self.SLACK_ENTRIES, out=self._offsets[1: blocks + 1])
         total = int(self._offsets[blocks])
         if total >= 2**31:
-            raise MemoryError(f"neighbour list: {total} entries do not fit int32 rows")
+            raise MemoryError(f"neighbour list: {total} entries do not fit int32 indices")
         if total > self.index.shape[0] or total < self.index.shape[0] // 4:
             self.index = np.zeros(int(total * self.HEADROOM), dtype=np.int32)
 
