@@ -93,6 +93,16 @@ def list_block_needs(rows, n_valid, n, mean, need):
     return nblocks
 
 
+@nb.njit(cache=True)
+def segment_offsets(need, blocks, slack, extra, offsets):
+    """offsets[b + 1] - offsets[b] = need[b] (1 + slack) + extra for the first ``blocks`` blocks
+    (offsets[0] = 0), in place; returns the total."""
+    offsets[0] = 0
+    for b in range(blocks):
+        offsets[b + 1] = offsets[b] + need[b] + int(need[b] * slack) + extra
+    return offsets[blocks]
+
+
 @nb.njit(cache=True, parallel=True)
 def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, offsets, index, rows, need):
     """Compressed rows of the particles j of set B within ``radius`` of each particle i of set

@@ -26,6 +26,7 @@ from .equations import (
     list_block_needs,
     momentum_pass,
     reduce_group_forces,
+    segment_offsets,
     shifting_pass,
     solid_force_pass,
     wall_pass,
@@ -174,10 +175,7 @@ class NeighbourList:
         else:
             mean = float(self._rows[: self.n_built, 1].mean()) if self.n_built else 0.0
             blocks = list_block_needs(self._rows, min(self.n_built, n), n, mean, self._need)
-        need = self._need[:blocks]
-        self._offsets[0] = 0
-        np.cumsum(need + (need * self.SLACK).astype(np.int64) + self.SLACK_ENTRIES, out=self._offsets[1: blocks + 1])
-        total = int(self._offsets[blocks])
+        total = int(segment_offsets(self._need, blocks, self.SLACK, self.SLACK_ENTRIES, self._offsets))
         if total >= 2**31:
             raise MemoryError(f"neighbour list: {total} entries do not fit int32 indices")
         if total > self.index.shape[0] or total < self.index.shape[0] // 4:
