@@ -559,6 +559,40 @@ def fused_pass(
         acc_out[i, 1] = az + gz
 
 
+@nb.njit(cache=True, inline="always")
+def _shift_terms(dx, dz, vol, inv_h, h, cubic, w_dx):
+    """One neighbour's share of the shifting's sums (shifting_pass): grad C with the tensile
+    term (x, z), the plain kernel gradient F r V (x, z) and div r's -F r^2 V."""
+    r2 = dx * dx + dz * dz
+    q = np.sqrt(r2) * inv_h
+    t = kernel_w(q, h, cubic) / w_dx
+    t2 = t * t
+    fv = kernel_f(q, h, cubic) * vol
+    s = (1.0 + 0.2 * t2 * t2) * fv
+    return s * dx, s * dz, fv * dx, fv * dz, -fv * r2
+
+
+@nb.njit(cache=True, inline="always")
+def _shift_sums(xi, zi, bpos, bvol, nbr, first, count, inv_h, h, cubic, w_dx, surface, period):
+    """The shifting's sums (_shift_terms) over one list row of set B (fluid or solid); the
+    plain gradient and div r only where ``surface`` is given."""
+    gx = 0.0
+    gz = 0.0
+    nx = 0.0
+    nz = 0.0
+    divr = 0.0
+    for n in range(first, first + count):
+        j = nbr[n]
+        t = _shift_terms(_wrap(xi - bpos[j, 0], period), zi - bpos[j, 1], bvol[j], inv_h, h, cubic, w_dx)
+        gx += t[0]
+        gz += t[1]
+        if surface is not None:
+            nx += t[2]
+            nz += t[3]
+            divr += t[4]
+    return gx, gz, nx, nz, divr
+
+
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubic, w_dx, coeff, dt, surface, period,
                   shift_out):
@@ -583,43 +617,13 @@ def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubi
             continue
         xi = fpos[i, 0]
         zi = fpos[i, 1]
-        gx = 0.0
-        gz = 0.0
-        nx = 0.0
-        nz = 0.0
-        divr = 0.0
-        for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
-            j = ff[n]
-            dx = _wrap(xi - fpos[j, 0], period)
-            dz = zi - fpos[j, 1]
-            r2 = dx * dx + dz * dz
-            q = np.sqrt(r2) * inv_h
-            t = kernel_w(q, h, cubic) / w_dx
-            t2 = t * t
-            fv = kernel_f(q, h, cubic) * fvol[j]
-            s = (1.0 + 0.2 * t2 * t2) * fv
-            gx += s * dx
-            gz += s * dz
-            if surface is not None:
-                nx += fv * dx
-                nz += fv * dz
-                divr -= fv * r2
-        for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
-            j = fs[n]
-            dx = _wrap(xi - spos[j, 0], period)
-            dz = zi - spos[j, 1]
-            r2 = dx * dx + dz * dz
-            q = np.sqrt(r2) * inv_h
-            t = kernel_w(q, h, cubic) / w_dx
-            t2 = t * t
-            fv = kernel_f(q, h, cubic) * svol[j]
-            s = (1.0 + 0.2 * t2 * t2) * fv
-            gx += s * dx
-            gz += s * dz
-            if surface is not None:
-                nx += fv * dx
-                nz += fv * dz
-                divr -= fv * r2
+        a = _shift_sums(xi, zi, fpos, fvol, ff, ffn[i, 0], ffn[i, 1], inv_h, h, cubic, w_dx, surface, period)
+        b = _shift_sums(xi, zi, spos, svol, fs, fsn[i, 0], fsn[i, 1], inv_h, h, cubic, w_dx, surface, period)
+        gx = a[0] + b[0]
+        gz = a[1] + b[1]
+        nx = a[2] + b[2]
+        nz = a[3] + b[3]
+        divr = a[4] + b[4]
         if surface is not None and divr < surface:
             nn = np.sqrt(nx * nx + nz * nz)
             if nn > 0.0:

@@ -29,7 +29,7 @@ from fluid.probes import MaxSpeed, PhaseMaxSpeed, SurgeFront, WallSensor
 from .fields import enclosed_cavities
 from .params import require
 from .plots import curves, particles
-from .numerics import Numerics, check_wall_layers, default_wall_layers
+from .numerics import Numerics
 from .pressure_analysis import (FRONT_WINDOW, NOISE_CUTOFF, RMS_WINDOW, dominant_period, first_peak, front_arrival,
                                 front_rms_rel, noise_rms, rms_against, smoothed)
 from .registry import Study
@@ -88,15 +88,12 @@ class Params(Numerics):
     def __post_init__(self) -> None:
         if self.h_factor is None:  # the references' kernel for one phase, the paper's (tested) for two
             self.h_factor = 2.0 if self.phases == 1 else 1.5
-        if self.wall_layers is None:
-            self.wall_layers = default_wall_layers(self.h_factor)
         super().__post_init__()
         require(self.H > 0 and self.L > 0, "H", "the water column needs positive H and L")
         require(self.L <= self.tank, "L", f"water ({self.L} m long) outside the tank ({self.tank} m)")
         require(self.H <= self.height, "H", f"water ({self.H} m high) outside the tank ({self.height} m)")
         require(self.L >= 4 * self.dx, "L", f"{self.L} m is fewer than 4 particles long (dx = {self.dx} m)")
         require(self.dx <= self.H / 10, "dx", f"{self.dx} m is too coarse for H = {self.H} m (need dx <= H/10)")
-        check_wall_layers(self.wall_layers)
         require(self.t_end is None or self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
         require(self.snapshot_interval > 0, "snapshot_interval", "must be positive")
         require(0 < self.probe_interval <= 0.01, "probe_interval",

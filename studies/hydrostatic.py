@@ -46,10 +46,6 @@ class Params(Numerics):
         require(self.width >= 4 * self.dx, "width", f"{self.width} m is fewer than 4 particles wide (dx = {self.dx} m)")
         require(self.dx <= self.depth / 8, "dx", f"{self.dx} m is too coarse for a depth of {self.depth} m (need dx <= d/8)")
         require(self.t_end > 0, "t_end", f"must be positive, got {self.t_end}")
-        require(self.wall_layers >= 3, "wall_layers", "need at least 3 layers (the kernel support at h = 1.5 dx; "
-                "more for a larger h_factor, checked with the engine's options)")
-        require(self.wall_layers <= 10, "wall_layers", f"{self.wall_layers} layers: 3 fill the kernel support, "
-                "more than 10 only cost particles")
         require(self.air_height is None or self.phases == 2, "air_height", "is the air layer of phases=2")
         require(self.air_height is None or self.air_height >= 4 * self.dx, "air_height",
                 f"must be at least 4 dx ({4 * self.dx:g} m), got {self.air_height}")

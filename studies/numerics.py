@@ -19,7 +19,7 @@ GAMMA_WATER = 7.0
 SHIFTING_SURFACE_DIVR = 1.5  # div r below which a particle is at the free surface (Lind et al. 2012; 2 inside, 2D)
 
 
-WALL_LAYERS_DEFAULT = 3  # the wall layers of a study that does not say (wave tanks, the column's box)
+WALL_LAYERS_DEFAULT = 3  # the wall layers of a study without a wall_layers field (the column's box)
 
 
 def wall_layers_needed(h_factor: float) -> int:
@@ -34,14 +34,6 @@ def default_wall_layers(h_factor: float) -> int:
     h_factor (at least 3); 3 for a malformed h_factor, which the checks then refuse."""
     finite = isinstance(h_factor, (int, float)) and math.isfinite(h_factor)
     return max(3, wall_layers_needed(h_factor)) if finite else 3
-
-
-def check_wall_layers(layers: int) -> None:
-    """ParameterError unless 3 <= layers <= 10."""
-    require(layers >= 3, "wall_layers", "need at least 3 layers (the kernel support at h = 1.5 dx; more for a "
-            "larger h_factor, checked with the engine's options; leave it out to get what h needs)")
-    require(layers <= 10, "wall_layers", f"{layers} layers: 3 fill the kernel support, more than 10 only cost "
-            "particles")
 
 
 def max_h_factor(layers: int) -> float:
@@ -109,6 +101,14 @@ class Numerics:
     shifting: float | None = None
 
     def __post_init__(self) -> None:
+        if hasattr(self, "wall_layers"):  # a study that builds its walls: None is what h_factor needs
+            if self.wall_layers is None:
+                self.wall_layers = default_wall_layers(self.h_factor)
+            require(self.wall_layers >= 3, "wall_layers", "need at least 3 layers (the kernel support at h = 1.5 "
+                    "dx; more for a larger h_factor, checked with the engine's options; leave it out to get what h "
+                    "needs)")
+            require(self.wall_layers <= 10, "wall_layers", f"{self.wall_layers} layers: 3 fill the kernel support, "
+                    "more than 10 only cost particles")
         require(self.dx >= MIN_DX, "dx", f"must be at least {MIN_DX:g} m (a particle of SPH is a parcel of water, "
                 f"not a molecule), got {self.dx}")
         require(self.c0_factor > 0, "c0_factor", f"must be positive, got {self.c0_factor}")

@@ -30,6 +30,13 @@ def front_arrival(tstar: np.ndarray, front: np.ndarray, wall_x: float, tolerance
     return float(tstar[k - 1] + (target - f0) / (f1 - f0) * (tstar[k] - tstar[k - 1]))
 
 
+def _reading_times(tstar: np.ndarray, ref: np.ndarray, window: tuple[float, float]) -> np.ndarray | None:
+    """t* every RMS_SPACING over the window, cut where the run or the reference ends; None if
+    nothing is left."""
+    lo, hi = window[0], min(window[1], float(tstar[-1]), float(ref[-1, 0]))
+    return np.arange(lo, hi + 1e-9, RMS_SPACING) if hi > lo else None
+
+
 FRONT_WINDOW = (0.3, 2.2)  # t*: the dry-bed run of the surge front, before it reaches the right wall
 
 
@@ -38,10 +45,9 @@ def front_rms_rel(tstar: np.ndarray, front: np.ndarray, ref: np.ndarray,
     """rms of (x - x_ref) / x_ref of the surge front (any unit, the reference's) over the
     window, both read every RMS_SPACING t* (linear interpolation); NaN if the run or the
     reference stops before the window's start."""
-    lo, hi = window[0], min(window[1], float(tstar[-1]), float(ref[-1, 0]))
-    if hi <= lo:
+    grid = _reading_times(tstar, ref, window)
+    if grid is None:
         return float("nan")
-    grid = np.arange(lo, hi + 1e-9, RMS_SPACING)
     want = np.interp(grid, ref[:, 0], ref[:, 1])
     return float(np.sqrt(np.mean(((np.interp(grid, tstar, front) - want) / want) ** 2)))
 
@@ -76,10 +82,9 @@ def rms_against(tstar: np.ndarray, pstar: np.ndarray, ref: np.ndarray,
     """rms of P* - P*_ref over the window, the simulation read unfiltered every RMS_SPACING
     t* (as the reference is sampled) and the reference (t*, P*) interpolated linearly at those
     times; before the reference's first point it is 0 (the sensor is still dry there)."""
-    lo, hi = window[0], min(window[1], float(tstar[-1]), float(ref[-1, 0]))
-    if hi <= lo:
+    grid = _reading_times(tstar, ref, window)
+    if grid is None:
         return float("nan")
-    grid = np.arange(lo, hi + 1e-9, RMS_SPACING)
     sim = np.interp(grid, tstar, np.where(np.isfinite(pstar), pstar, 0.0))
     want = np.interp(grid, ref[:, 0], ref[:, 1], left=0.0)
     return float(np.sqrt(np.mean((sim - want) ** 2)))

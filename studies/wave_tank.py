@@ -36,7 +36,7 @@ from wavemaker import (
 
 from .params import ParameterError, ParameterWarning, parse_floats, require
 from .plots import curves, particles
-from .numerics import Numerics, check_wall_layers, default_wall_layers
+from .numerics import Numerics
 from .registry import Study
 from .tank import RHO_WATER
 
@@ -116,10 +116,7 @@ class Params(Numerics):
     wall_layers: int | None = None
 
     def __post_init__(self) -> None:
-        if self.wall_layers is None:
-            self.wall_layers = default_wall_layers(self.h_factor)
         super().__post_init__()
-        check_wall_layers(self.wall_layers)
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
         require(self.dx <= self.depth / 10, "dx", f"{self.dx} m is too coarse for d = {self.depth} m (need dx <= d/10)")
         require(self.H > 0, "H", f"the wave height must be positive (m), got {self.H}")

@@ -20,7 +20,10 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 import studies.numerics as numerics  # noqa: E402
+from coupling.output import read_series  # noqa: E402
 from fluid.eos import PhaseEOS  # noqa: E402
+from studies.dam_break import load_reference  # noqa: E402
+from studies.pressure_analysis import rms_against  # noqa: E402
 from studies.runner import run_study  # noqa: E402
 from studies.tank import RHO_WATER  # noqa: E402
 
@@ -39,23 +42,15 @@ def main() -> None:
 
 
 def windows(out: Path, H: float) -> None:
-    """Print each sensor's rms against De Courcy over t* 2-7 and its windows 2-3, 3-6, 6-7."""
-    probes = np.genfromtxt(out / "probes.csv", delimiter=",", names=True)
-    t_scale = np.sqrt(H / 9.81)
-    ts = probes["time"] / t_scale
-    rows = {}
-    for k in range(1, 5):
-        ref = np.genfromtxt(ROOT / f"studies/reference_data/dam_break/decourcy2024_dsph_pressure_P{k}.csv",
-                            delimiter=",", names=True, comments="#")
-        p = probes[f"p{k}"] / (1000.0 * 9.81 * H)
-        rows[k] = []
-        for a, b in ((2, 7), (2, 3), (3, 6), (6, 7)):
-            tt = np.arange(a, b, 0.01)
-            e = np.interp(tt, ts, p) - np.interp(tt, ref["time"], ref[f"P{k}"])
-            rows[k].append(float(np.sqrt(np.mean(e * e))))
+    """Print each sensor's rms against De Courcy (the study's own measure, rms_against) over
+    t* 2-7 and its windows 2-3, 3-6, 6-7."""
+    s = read_series(out)
+    ts = s["time"] / np.sqrt(H / 9.81)
     print("  rms vs De Courcy over t* 2-7, 2-3, 3-6, 6-7")
-    for k, r in rows.items():
-        print(f"  P{k} " + " ".join(f"{x:.3f}" for x in r))
+    for k in range(1, 5):
+        ref = load_reference(f"decourcy2024_dsph_pressure_P{k}.csv")
+        p = s[f"p{k}"] / (1000.0 * 9.81 * H)
+        print(f"  P{k} " + " ".join(f"{rms_against(ts, p, ref, w):.3f}" for w in ((2, 7), (2, 3), (3, 6), (6, 7))))
 
 
 if __name__ == "__main__":
