@@ -117,9 +117,7 @@ n, nf = solver.n_particles, solver.fluid.n
 times["integrator"] = wall - sum(times.values())
 import numpy as np
 def within(lst, a, b):  # pairs of the list inside the kernel support 2h
-    start, count = lst.rows.T.astype(np.int64)
-    i = np.repeat(np.arange(count.shape[0]), count)
-    j = lst.index[np.repeat(start, count) + np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)]
+    i, j = lst.pairs()
     d = a[i] - b[j]
     return int((np.einsum("ij,ij->i", d, d) < (2 * solver.opt.h) ** 2).sum())
 nbrs = (within(solver.nbh.ff, solver.fluid.pos, solver.fluid.pos)

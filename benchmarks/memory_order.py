@@ -37,8 +37,11 @@ orders = {"cells (engine)": np.arange(n), "morton (cell/4)": np.argsort(morton(f
 res = {}
 for name, perm in orders.items():
     inv = np.empty(n, dtype=np.int64); inv[perm] = np.arange(n)
-    ff = inv[nb_.ff.index].astype(np.int32)  # compressed rows: each row keeps its place in the index
-    ffn = nb_.ff.rows[perm].copy()
+    ff = np.zeros(nb_.ff.index.shape[0], dtype=np.uint32)  # absolute 32-bit entries: each row keeps its place
+    i_all, j_all = nb_.ff.pairs()
+    start, count = nb_.ff.rows[:, :2].T.astype(np.int64)
+    ff[np.repeat(start - np.cumsum(count) + count, count) + np.arange(count.sum())] = inv[j_all]
+    ffn = nb_.ff.rows[perm].copy(); ffn[:, 2] = 0
     fs = nb_.fs.index.copy(); fsn = nb_.fs.rows[perm].copy()
     A = (f.pos[perm].copy(), f.vel[perm].copy(), f.rho[perm].copy(), f.pvol2[perm].copy(), f.mass[perm].copy(),
          f.phase[perm].copy(), ff, ffn, so.pos, so.vel, s.wall_ghost, s.wall_rho, s.wall_pvol2, s.wall_mass, fs, fsn,

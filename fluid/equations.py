@@ -12,7 +12,8 @@ A domain may be periodic in x (``period``, m): separations then take the
 minimum image.  Neighbours come from Verlet lists (Verlet 1967) built from the cell lists
 (cells.py) with a skin: ff (fluid -> fluid), fs (fluid -> solid) and sf
 (solid -> fluid), each in compressed rows: a flat index array and, per particle, the
-start and count of its row (``ffn[i, 0]``, ``ffn[i, 1]``).  A pair in a list
+start and count of its row (``ffn[i, 0]``, ``ffn[i, 1]``) and the base its entries are
+offsets from (``ffn[i, 2]``: neighbour j = base + entry, so that entries fit 16 bits).  A pair in a list
 may lie beyond the kernel support (the skin reaches 2.2 h): the kernels are exactly 0
 there (kernels.py), so the passes sum every entry without testing r < 2h, and the
 artificial viscosity's "approaching pairs only" is min(u_ij . r_ij, 0).  Both were
@@ -63,19 +64,19 @@ LIST_BLOCK = 256  # rows of a neighbour list that one thread builds into one seg
 
 
 @nb.njit(cache=True)
-def _append_within(i, xi, zi, bpos, lo, hi, r2max, same, period, index, cur, end):
+def _append_within(i, xi, zi, bpos, lo, hi, r2max, same, period, base, index, cur, end):
     """Append to ``index`` from position cur the particles lo..hi-1 of set B within
-    sqrt(r2max) of (xi, zi) (j != i where ``same``), writing only below ``end`` (the
-    segment's end; past it the candidates are still counted); returns the new position.
-    The append is branchless: j is written at the cursor, which moves on by the comparison
-    (about a third of the candidates are accepted, so a branch would be mispredicted)."""
+    sqrt(r2max) of (xi, zi) (j != i where ``same``), each as j - base, writing only below
+    ``end`` (the segment's end; past it the candidates are still counted); returns the new
+    position.  The append is branchless: j is written at the cursor, which moves on by the
+    comparison (about a third of the candidates are accepted, so a branch would be mispredicted)."""
     for j in range(lo, hi):
         if same is not None and j == i:
             continue
         dx = _wrap(xi - bpos[j, 0], period)
         dz = zi - bpos[j, 1]
         if cur < end:
-            index[cur] = j
+            index[cur] = j - base
         cur += dx * dx + dz * dz < r2max
     return cur
 
@@ -104,29 +105,39 @@ def segment_offsets(need, blocks, slack, extra, offsets):
 
 
 @nb.njit(cache=True, parallel=True)
-def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, offsets, index, rows, need):
+def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, offsets, index, rows, need, wide):
     """Compressed rows of the particles j of set B within ``radius`` of each particle i of set
-    A (j != i when ``same`` is given): index[rows[i, 0] : rows[i, 0] + rows[i, 1]], gathered
-    from the 3 x 3 cells around i's cell.  Without periodicity (``period`` None) the three
-    cells of a row are one contiguous range of the sorted set B; in a domain periodic in x
-    the columns wrap and each cell is scanned apart.  Block b of LIST_BLOCK rows is built
-    by one thread into index[offsets[b] : offsets[b + 1]]; need[b] gets the entries it
-    found.  Returns whether a block overflowed its segment (its rows are counted all the
-    same; the caller resizes the segments by ``need`` and builds again)."""
+    A (j != i when ``same`` is given), gathered from the 3 x 3 cells around i's cell: row i is
+    index[rows[i, 0] : rows[i, 0] + rows[i, 1]], each entry j - rows[i, 2].  Without
+    periodicity (``period`` None) the three cells of a row are one contiguous range of the
+    sorted set B, and the 3 x 3 cells together lie within [base, base + width) with base the
+    first particle of the lowest cell: entries are offsets from it, which fit 16 bits while
+    the width (two rows of cells across the domain) is under 2^16.  In a domain periodic in x
+    the columns wrap, each cell is scanned apart, and base is 0.  Block b of LIST_BLOCK rows
+    is built by one thread into index[offsets[b] : offsets[b + 1]]; need[b] gets the entries
+    it found, wide[b] its largest width.  Returns whether a block overflowed its segment (its
+    rows are counted all the same; the caller resizes the segments by ``need`` and builds
+    again); the caller compares wide with its index's range."""
     r2max = radius * radius
     n = apos.shape[0]
     nblocks = (n + LIST_BLOCK - 1) // LIST_BLOCK
     for b in nb.prange(nblocks):
         cur = offsets[b]
         end = offsets[b + 1]
+        width = 0
         for i in range(b * LIST_BLOCK, min((b + 1) * LIST_BLOCK, n)):
             xi = apos[i, 0]
             zi = apos[i, 1]
             first = cur
+            base = 0
             if period is None:
+                cx = acell[i] % ncx
+                cz = acell[i] // ncx
+                base = bstart[max(cz - 1, 0) * ncx + max(cx - 1, 0)]
+                width = max(width, bstart[min(cz + 1, ncz - 1) * ncx + min(cx + 1, ncx - 1) + 1] - base)
                 for dzc in range(-1, 2):
                     lo, hi = _row_range(bstart, acell[i], dzc, ncx, ncz)
-                    cur = _append_within(i, xi, zi, bpos, lo, hi, r2max, same, None, index, cur, end)
+                    cur = _append_within(i, xi, zi, bpos, lo, hi, r2max, same, None, base, index, cur, end)
             else:
                 cx = acell[i] % ncx
                 cz = acell[i] // ncx
@@ -137,10 +148,12 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
                     for dxc in range(-1, 2):
                         cell = rz * ncx + (cx + dxc + ncx) % ncx
                         cur = _append_within(i, xi, zi, bpos, bstart[cell], bstart[cell + 1], r2max, same, period,
-                                             index, cur, end)
+                                             0, index, cur, end)
             rows[i, 0] = first
             rows[i, 1] = cur - first
+            rows[i, 2] = base
         need[b] = cur - offsets[b]
+        wide[b] = width
     overflow = False
     for b in range(nblocks):
         overflow |= need[b] > offsets[b + 1] - offsets[b]
@@ -181,8 +194,9 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
         a12 = 0.0
         a21 = 0.0
         a22 = 0.0
+        base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
-            j = ff[n]
+            j = base + ff[n]
             if fphase[j] != fphase[i]:
                 continue
             dx = _wrap(xi - fpos[j, 0], period)
@@ -195,8 +209,9 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             a12 -= t[3]
             a21 -= t[4]
             a22 -= t[5]
+        base = fsn[i, 2]
         for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
-            j = fs[n]
+            j = base + fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -325,8 +340,9 @@ def continuity_pass(
             ha, hb = _hydrostatic_slopes(rhoi, hydro_t[phi])
         div = 0.0
         diff = 0.0
+        base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
-            j = ff[n]
+            j = base + ff[n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -335,8 +351,9 @@ def continuity_pass(
                                             rho_grad, hydro_t, ha, hb, gx, gz, eta2)
             div += dv
             diff += df
+        base = fsn[i, 2]
         for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
-            j = fs[n]
+            j = base + fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -401,8 +418,9 @@ def wall_pass(
         sp1 = 0.0
         su1 = 0.0
         sv1 = 0.0
+        base = sfn[k, 2]
         for n in range(sfn[k, 0], sfn[k, 0] + sfn[k, 1]):
-            j = sf[n]
+            j = base + sf[n]
             dx = _wrap(xw - fpos[j, 0], period)
             dz = zw - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -472,8 +490,9 @@ def momentum_pass(
         ci = c0_t[phi]
         ax = 0.0
         az = 0.0
+        base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
-            j = ff[n]
+            j = base + ff[n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -482,8 +501,9 @@ def momentum_pass(
                                           fmass, fphase, c0_t, alpha, mu_t, h, eta2)
             ax += px
             az += pz
+        base = fsn[i, 2]
         for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
-            j = fs[n]
+            j = base + fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -526,8 +546,9 @@ def fused_pass(
         diff = 0.0
         ax = 0.0
         az = 0.0
+        base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
-            j = ff[n]
+            j = base + ff[n]
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -540,8 +561,9 @@ def fused_pass(
                                           fmass, fphase, c0_t, alpha, mu_t, h, eta2)
             ax += px
             az += pz
+        base = fsn[i, 2]
         for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
-            j = fs[n]
+            j = base + fs[n]
             dx = _wrap(xi - spos[j, 0], period)
             dz = zi - spos[j, 1]
             r2 = dx * dx + dz * dz
@@ -573,7 +595,7 @@ def _shift_terms(dx, dz, vol, inv_h, h, cubic, w_dx):
 
 
 @nb.njit(cache=True, inline="always")
-def _shift_sums(xi, zi, bpos, bvol, nbr, first, count, inv_h, h, cubic, w_dx, surface, period):
+def _shift_sums(xi, zi, bpos, bvol, nbr, first, count, base, inv_h, h, cubic, w_dx, surface, period):
     """The shifting's sums (_shift_terms) over one list row of set B (fluid or solid); the
     plain gradient and div r only where ``surface`` is given."""
     gx = 0.0
@@ -582,7 +604,7 @@ def _shift_sums(xi, zi, bpos, bvol, nbr, first, count, inv_h, h, cubic, w_dx, su
     nz = 0.0
     divr = 0.0
     for n in range(first, first + count):
-        j = nbr[n]
+        j = base + nbr[n]
         t = _shift_terms(_wrap(xi - bpos[j, 0], period), zi - bpos[j, 1], bvol[j], inv_h, h, cubic, w_dx)
         gx += t[0]
         gz += t[1]
@@ -617,8 +639,8 @@ def shifting_pass(fpos, fvel, fvol, fkind, ff, ffn, spos, svol, fs, fsn, h, cubi
             continue
         xi = fpos[i, 0]
         zi = fpos[i, 1]
-        a = _shift_sums(xi, zi, fpos, fvol, ff, ffn[i, 0], ffn[i, 1], inv_h, h, cubic, w_dx, surface, period)
-        b = _shift_sums(xi, zi, spos, svol, fs, fsn[i, 0], fsn[i, 1], inv_h, h, cubic, w_dx, surface, period)
+        a = _shift_sums(xi, zi, fpos, fvol, ff, ffn[i, 0], ffn[i, 1], ffn[i, 2], inv_h, h, cubic, w_dx, surface, period)
+        b = _shift_sums(xi, zi, spos, svol, fs, fsn[i, 0], fsn[i, 1], fsn[i, 2], inv_h, h, cubic, w_dx, surface, period)
         gx = a[0] + b[0]
         gz = a[1] + b[1]
         nx = a[2] + b[2]
@@ -658,8 +680,9 @@ def solid_force_pass(
         zw = spos[k, 1]
         fx = 0.0
         fz = 0.0
+        base = sfn[k, 2]
         for n in range(sfn[k, 0], sfn[k, 0] + sfn[k, 1]):
-            i = sf[n]
+            i = base + sf[n]
             dx = _wrap(fpos[i, 0] - xw, period)  # r_iw
             dz = fpos[i, 1] - zw
             r2 = dx * dx + dz * dz

@@ -128,15 +128,19 @@ class CellList:
 
 class NeighbourList:
     """Verlet list of set A's neighbours in set B in compressed rows: particle i's neighbours
-    are ``index[rows[i, 0] : rows[i, 0] + rows[i, 1]]`` (rows in uint32: an unsigned loop index
-    spares the passes numba's negative-index check, which kept LLVM from vectorising them: the
-    pair passes ran 20-25 % slower with int32 rows).  ``rows`` is a view of storage of
-    ``capacity`` rows, resized with set A.  A build writes each block of LIST_BLOCK rows into
-    its own segment of ``index``, sized from the counts of the last build plus SLACK; a block
-    that outgrows its segment is counted all the same and the build repeated with segments
-    of the counted size (the first build always is: no counts yet).  ``index`` is
-    reallocated (HEADROOM above the segments' total) only when the segments outgrow it, or
-    need less than a quarter of it."""
+    are ``rows[i, 2] + index[rows[i, 0] : rows[i, 0] + rows[i, 1]]`` (``neighbours(i)``).
+    Entries are offsets from the row's base (the first particle of the lowest of its 3 x 3
+    cells), in uint16 while every row's cells span fewer than 2^16 particles of set B (two
+    rows of cells across the domain: about 2,900 cells wide at h = 1.5 dx), uint32 beyond
+    and in a domain periodic in x: 2 bytes an entry instead of 4, the list's bulk (issue 14).
+    Rows in uint32: an unsigned loop index spares the passes numba's negative-index check,
+    which kept LLVM from vectorising them (the pair passes ran 20-25 % slower with int32
+    rows).  ``rows`` is a view of storage of ``capacity`` rows, resized with set A.  A build
+    writes each block of LIST_BLOCK rows into its own segment of ``index``, sized from the
+    counts of the last build plus SLACK; a block that outgrows its segment is counted all
+    the same and the build repeated with segments of the counted size (the first build
+    always is: no counts yet).  ``index`` is reallocated (HEADROOM above the segments' total)
+    only when the segments outgrow it, or need less than a quarter of it."""
 
     SLACK = 0.05  # a segment's room beyond the entries its block had at the last build
     SLACK_ENTRIES = 64  # and this many: a block of few entries (the walls' lists) grows by more than 5 %
@@ -145,10 +149,12 @@ class NeighbourList:
     def __init__(self, n: int, capacity: int | None = None) -> None:
         self._cap = max(n, capacity or n)
         blocks = -(-self._cap // LIST_BLOCK)
-        self._rows = np.zeros((self._cap, 2), dtype=np.uint32)  # unsigned: no negative-index check in the passes
+        self._rows = np.zeros((self._cap, 3), dtype=np.uint32)  # start, count, base; unsigned: see above
         self._offsets = np.zeros(blocks + 1, dtype=np.int64)
         self._need = np.zeros(blocks, dtype=np.int64)
-        self.index = np.zeros(0, dtype=np.int32)
+        self._wide = np.zeros(blocks, dtype=np.int64)
+        self.index = np.zeros(0, dtype=np.uint16)
+        self.wide = False  # a build found a row spanning more than 2^16 particles: 32-bit entries from then on
         self.n_built = 0  # rows of the last build (their counts size the next one's segments)
         self.n_retries = 0  # builds repeated because a block outgrew its segment
         self.resize(n)
@@ -157,19 +163,32 @@ class NeighbourList:
         """Rows for n particles of set A."""
         self.rows = self._rows[:n]
 
-    def reserve(self, entries: int) -> None:
-        """``index`` of exactly ``entries`` (a checkpoint's list restored over a list of another size)."""
-        if self.index.shape[0] != entries:
-            self.index = np.zeros(entries, dtype=np.int32)
+    def reserve(self, entries: int, dtype: np.dtype) -> None:
+        """``index`` of exactly ``entries`` of ``dtype`` (a checkpoint's list restored over a list of
+        another size or entry width)."""
+        if self.index.shape[0] != entries or self.index.dtype != dtype:
+            self.index = np.zeros(entries, dtype=dtype)
 
     @property
     def entries(self) -> int:
         """Neighbours listed (the sum of the row counts)."""
         return int(self.rows[:, 1].sum())
 
-    def _segments(self, n: int, exact: bool) -> None:
+    def neighbours(self, i: int) -> np.ndarray:
+        """Indices in set B of particle i's neighbours (int64)."""
+        start, count, base = (int(v) for v in self.rows[i])
+        return base + self.index[start: start + count].astype(np.int64)
+
+    def pairs(self) -> tuple[np.ndarray, np.ndarray]:
+        """(i, j) of every listed pair (int64 arrays), i in set A, j in set B."""
+        start, count, base = self.rows.T.astype(np.int64)
+        i = np.repeat(np.arange(self.rows.shape[0]), count)
+        pos = np.repeat(start - np.cumsum(count) + count, count) + np.arange(count.sum())
+        return i, np.repeat(base, count) + self.index[pos].astype(np.int64)
+
+    def _segments(self, n: int, exact: bool, dtype: np.dtype) -> None:
         """offsets of each block's segment for n rows: from the need of the build just tried
-        (``exact``) or from the last build's counts, plus the slack; index grown to fit."""
+        (``exact``) or from the last build's counts, plus the slack; index grown to fit, in ``dtype``."""
         if exact:
             blocks = -(-n // LIST_BLOCK)
         else:
@@ -178,19 +197,30 @@ class NeighbourList:
         total = int(segment_offsets(self._need, blocks, self.SLACK, self.SLACK_ENTRIES, self._offsets))
         if total >= 2**31:
             raise MemoryError(f"neighbour list: {total} entries do not fit int32 indices")
-        if total > self.index.shape[0] or total < self.index.shape[0] // 4:
-            self.index = np.zeros(int(total * self.HEADROOM), dtype=np.int32)
+        if total > self.index.shape[0] or total < self.index.shape[0] // 4 or self.index.dtype != dtype:
+            self.index = np.zeros(int(total * self.HEADROOM), dtype=dtype)
 
     def build(self, a: ParticleSet, a_cells: CellList, b: ParticleSet, b_cells: CellList, radius: float,
               same: bool, period: float | None) -> None:
         g = a_cells.grid
         flag = 1 if same else None
         self.resize(a.n)
-        self._segments(a.n, exact=False)
-        while build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag, period,
-                                   self._offsets, self.index, self.rows, self._need):
+        narrow = period is None and b.n > 0
+        dtype = np.dtype(np.uint16 if narrow and not self.wide else np.uint32)
+        self._segments(a.n, exact=False, dtype=dtype)
+        while True:
+            overflow = build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag,
+                                            period, self._offsets, self.index, self.rows, self._need, self._wide)
+            blocks = -(-a.n // LIST_BLOCK)
+            if dtype == np.uint16 and blocks and self._wide[:blocks].max() > 2**16:
+                self.wide = True  # a row's cells span more than 2^16 particles: 4-byte entries from now on
+                dtype = np.dtype(np.uint32)
+                self._segments(a.n, exact=False, dtype=dtype)
+                continue
+            if not overflow:
+                break
             self.n_retries += 1
-            self._segments(a.n, exact=True)
+            self._segments(a.n, exact=True, dtype=dtype)
         self.n_built = a.n
 
 

@@ -109,7 +109,7 @@ def restore(solver, state: FluidState) -> None:
         for name in ("ff", "fs", "sf"):  # a list reallocated since the checkpoint gets the saved size back
             saved = state.arrays.get(f"{name}.index")
             if saved is not None:
-                getattr(nbh, name).reserve(saved.shape[0])
+                getattr(nbh, name).reserve(saved.shape[0], saved.dtype)
     live = _live_arrays(solver, not same_build)
     if not live.keys() <= state.arrays.keys():
         raise ValueError(f"state: made by a solver of another layout (arrays {sorted(set(live) ^ set(state.arrays))}): "

@@ -16,8 +16,7 @@ def _brute_pairs(a, b, radius, same):
 
 
 def _row(nl, i):
-    start, count = nl.rows[i]
-    return nl.index[start: start + count]
+    return nl.neighbours(i)
 
 
 def _listed(nl, i):
@@ -82,12 +81,48 @@ def test_list_grows_when_it_overflows():
     assert nbh.ff.rows[:, 1].min() > 100
     truth = _brute_pairs(fluid.pos, fluid.pos, nbh.radius, True)
     assert all(_listed(nbh.ff, i) == truth[i] for i in range(1000))
-    start, count = nbh.ff.rows.T.astype(np.int64)
+    start, count = nbh.ff.rows[:, :2].T.astype(np.int64)
     order = np.argsort(start)
     assert (start[order][1:] >= (start + count)[order][:-1]).all()  # disjoint rows
     assert (start + count).max() <= nbh.ff.index.shape[0]
     nbh.rebuild(fluid, ParticleSet.empty())  # the same clump: the segments fit now
     assert nbh.ff.n_retries == retries + 1
+
+
+def test_entries_widen_when_a_row_spans_more_than_16_bits():
+    """Entries are 16-bit offsets from a row's base while a row's 3 x 3 cells hold fewer than
+    2^16 particles; a wider domain (here 800 x 3 cells, 100,000 particles: the middle rows'
+    cells span about 67,000) switches the list to 32-bit entries, and every row is right in
+    both: against a k-d tree."""
+    from scipy.spatial import cKDTree
+    rng = np.random.default_rng(4)
+    for n, width in ((20_000, 16), (100_000, 32)):
+        pos = rng.uniform([0.0, 0.0], [8.0, 0.03], size=(n, 2))
+        fluid = ParticleSet.build(pos, rho=1000.0, vol=1e-6, kind=KIND_FLUID)
+        grid = CellGrid.covering((0.0, 0.0), (8.0, 0.03), 0.01)
+        nbh = Neighbourhood(grid, fluid, ParticleSet.empty(), 0.009)
+        assert nbh.rebuild(fluid, ParticleSet.empty()) is None
+        assert nbh.ff.index.dtype.itemsize * 8 == width
+        tree = cKDTree(fluid.pos)
+        i, j = nbh.ff.pairs()
+        truth = tree.query_pairs(nbh.radius, output_type="ndarray")
+        listed = set(zip(i.tolist(), j.tolist()))
+        assert listed == set(map(tuple, truth.tolist())) | set(map(tuple, truth[:, ::-1].tolist()))
+
+
+def test_periodic_lists_have_32_bit_entries():
+    """Across a periodic side neighbours lie far apart in the sorted order: no base, 32-bit entries."""
+    rng = np.random.default_rng(5)
+    fluid = ParticleSet.build(rng.uniform([0.0, 0.0], [1.0, 0.5], size=(800, 2)), rho=1000.0, vol=1e-4,
+                              kind=KIND_FLUID)
+    grid = CellGrid.covering((0.0, -0.1), (1.0, 0.6), 0.1)
+    nbh = Neighbourhood(grid, fluid, ParticleSet.empty(), 0.09, periodic_x=(0.0, 1.0))
+    assert nbh.rebuild(fluid, ParticleSet.empty()) is None
+    assert nbh.ff.index.dtype == np.uint32 and not nbh.ff.rows[:, 2].any()
+    i, j = nbh.ff.pairs()
+    d = fluid.pos[i] - fluid.pos[j]
+    d[:, 0] -= np.round(d[:, 0])
+    assert (np.hypot(*d.T) < nbh.radius).all() and len(i) > 800 * 5
 
 
 def test_particle_outside_grid_is_reported():
