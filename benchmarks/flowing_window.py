@@ -1,6 +1,7 @@
 """Throughput of the fluid engine in the dam break's flowing window, per pass.
 
     python benchmarks/flowing_window.py prepare --dx 0.0023          # once: run to t* = 2, save the state
+    python benchmarks/flowing_window.py refine --dx 0.000575         # 570k: the 0.00115 state split 2 x 2
     python benchmarks/flowing_window.py time --dx 0.0023 --steps 300 [--repeats 3] [--set key=value ...]
     python benchmarks/flowing_window.py compare --dx 0.0023 --steps 300 [--peer-scheme wcsph]   # against PySPH
     python benchmarks/flowing_window.py memory --dx 0.0023          # bytes per particle, array by array
@@ -41,6 +42,48 @@ TSTAR = 2.0
 
 def state_path(dx: float) -> Path:
     return STATES / f"dam_break_dx{dx:g}_tstar{TSTAR:g}.pkl"
+
+
+def refine(dx: float, settle: int = 200) -> Path:
+    """A state at dx (m) from the saved one at 2 dx: each fluid particle split into four at
+    (+-dx/2, +-dx/2) about it with its velocity, density and a quarter of its mass, in the
+    scene built at dx (its walls), then ``settle`` steps so that pressures and lists are
+    the refined flow's own; saved as a state at dx.  For the largest window (570k particles at
+    dx = 0.000575 m), which would take about two hours to run from rest on this machine."""
+    sys.path.insert(0, str(ROOT))
+    import numpy as np
+
+    from studies.dam_break import Params, build
+
+    with open(state_path(2 * dx), "rb") as f:
+        coarse = pickle.load(f)
+    arrays = coarse["state"].arrays
+    # the column's length on the coarse lattice (0.6003 m for 0.00115: its 522 columns, where
+    # 0.6 m at dx would round to 1043 of the 1044 children's): the scene is only the walls'
+    # source here, and a saved state must fit the scene rebuilt from its "tank"
+    tank = TANK | {"L": round(Params.L / (2 * dx)) * 2 * dx}
+    scene = build(Params(dx=dx, **tank, **KERNEL))
+    solver = scene.solver
+    fluid = solver.fluid
+    offsets = 0.5 * dx * np.array([[-1.0, -1.0], [1.0, -1.0], [-1.0, 1.0], [1.0, 1.0]])
+    pos = (arrays["fluid.pos"][:, None, :] + offsets[None, :, :]).reshape(-1, 2)
+    if pos.shape[0] != fluid.n:
+        raise SystemExit(f"refine: {pos.shape[0]} children for the scene's {fluid.n} fluid particles at dx = {dx}")
+    fluid.pos[:] = pos
+    fluid.vel[:] = np.repeat(arrays["fluid.vel"], 4, axis=0)
+    fluid.rho[:] = np.repeat(arrays["fluid.rho"], 4)
+    fluid.mass[:] = np.repeat(arrays["fluid.mass"], 4) / 4.0
+    fluid.vol[:] = fluid.mass / fluid.rho
+    solver.t = coarse["t"]
+    if solver.nbh.rebuild(solver.fluid, solver.solid) is not None:
+        raise SystemExit("refine: a child particle lies outside the grid")
+    for _ in range(settle):
+        solver.step(scene.dt)
+    path = state_path(dx)
+    with open(path, "wb") as f:
+        pickle.dump({"dx": dx, "tank": tank, "t": solver.t, "steps": settle, "refined_from": 2 * dx,
+                     "state": solver.save_state()}, f, protocol=pickle.HIGHEST_PROTOCOL)
+    return path
 
 
 def prepare(dx: float) -> Path:
@@ -189,11 +232,18 @@ MEMORY = r'''
 import json, pickle, resource, sys
 sys.path.insert(0, {root!r})
 base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+from dataclasses import replace
 from studies.dam_break import Params, build
+from fluid.options import FluidOptions
+from fluid.solver import FluidSolver
 saved = pickle.load(open({path!r}, "rb"))
-scene = build(Params(dx=saved["dx"], **({kernel!r} | saved["tank"])))
+sets = json.loads({sets!r})
+engine = {{k: v for k, v in sets.items() if k in FluidOptions.__dataclass_fields__}}
+scene = build(Params(dx=saved["dx"], **({kernel!r} | saved["tank"] | {{k: v for k, v in sets.items() if k not in engine}})))
 s = scene.solver
 s.restore_state(saved["state"])
+if engine:  # a fresh solver on the restored particles with the engine options asked for (as ``time``)
+    s = FluidSolver(s.fluid, s.solid, replace(s.opt, **engine), s.domain_lo, s.domain_hi)
 for _ in range(20):
     s.step(scene.dt)
 rows = {{}}
@@ -218,9 +268,9 @@ print(json.dumps({{"n_particles": s.n_particles, "arrays": rows, "peak_rss_kb": 
 '''
 
 
-def memory(dx: float) -> dict:
+def memory(dx: float, sets: dict) -> dict:
     """Bytes of every per-particle array of the engine after 20 flowing steps, and the peak RSS."""
-    code = MEMORY.format(root=str(ROOT), path=str(state_path(dx)), kernel=KERNEL)
+    code = MEMORY.format(root=str(ROOT), path=str(state_path(dx)), kernel=KERNEL, sets=json.dumps(sets))
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
@@ -238,7 +288,7 @@ def parse_sets(items: list[str]) -> dict:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=("prepare", "time", "compare", "memory"))
+    ap.add_argument("what", choices=("prepare", "refine", "time", "compare", "memory"))
     ap.add_argument("--peer-scheme", default="wcsph", choices=("wcsph", "wcsph_delta"),
                     help="PySPH's scheme for compare")
     ap.add_argument("--dx", type=float, required=True, help="particle spacing (m): 0.0045 / 0.0023 / 0.00115 give "
@@ -252,11 +302,14 @@ def main() -> int:
     if args.what == "prepare":
         print(f"saved {prepare(args.dx)}")
         return 0
+    if args.what == "refine":
+        print(f"saved {refine(args.dx)}")
+        return 0
     if not state_path(args.dx).is_file():
         raise SystemExit(f"no saved state for dx = {args.dx}: run `{sys.argv[0]} prepare --dx {args.dx}` first")
     sets = parse_sets(args.set)
     if args.what == "memory":
-        m = memory(args.dx)
+        m = memory(args.dx, sets)
         n = m["n_particles"]
         total = sum(m["arrays"].values())
         print(f"N = {n:,}: the engine's arrays hold {total / n:.0f} bytes per particle; peak RSS "

@@ -10,6 +10,7 @@ from .kernels import KERNELS, SUPPORT_FACTOR
 DELTA_FORMS = ("molteni", "antuono", "fourtakas")
 SCHEMES = ("two_pass", "one_pass")
 WALL_SHEARS = ("none", "laminar")
+PRECISIONS = ("double", "single")
 
 
 @dataclass(frozen=True)
@@ -35,7 +36,13 @@ class FluidOptions:
     shifting: None, or the coefficient A of Lind et al. (2012)'s particle shifting after each
     step (equations.shifting_pass); shifting_surface: None (no free surface) or the
     divergence of position below which a particle counts as at the free surface and shifts
-    only along it (Lind et al. 2012; 1.5 in 2D, where a full support gives 2).
+    only along it (Lind et al. 2012; 1.5 in 2D, where a full support gives 2); precision:
+    "double" (every array float64) or "single": the fluid's velocities, accelerations,
+    density rates, pressures, volumes and P V^2 (and the density gradient and shift where
+    used) stored in float32, positions, densities and masses in float64 (a position or a
+    density integrated in float32 would lose the step's increment: 1e-4 m/s in 1 m/s is
+    resolved, a density change of 1e-5 in 1000 kg/m^3 is not); every sum is still taken in
+    float64.  It halves those arrays' memory and the bytes a neighbour's state costs to read.
     """
 
     dx: float
@@ -55,6 +62,7 @@ class FluidOptions:
     scheme: str = "two_pass"
     shifting: float | None = None
     shifting_surface: float | None = None
+    precision: str = "double"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dx) and self.dx > 0):
@@ -79,6 +87,8 @@ class FluidOptions:
         if self.shifting_surface is not None and not (0 < self.shifting_surface < 2):
             raise ValueError(f"shifting_surface: the free surface's threshold on div r must be in (0, 2) (2 is a "
                              f"full support in 2D; Lind et al. 2012 use 1.5), got {self.shifting_surface}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"precision: must be one of {PRECISIONS}, got {self.precision!r}")
         if self.scheme not in SCHEMES:
             raise ValueError(f"scheme: must be one of {SCHEMES}, got {self.scheme!r}")
         if self.wall_shear == "artificial":

@@ -31,6 +31,8 @@ PHASE_AIR = 1
 
 NO_GROUP = -1
 
+SINGLE_FIELDS = ("vel", "acc", "drho", "p", "vol", "pvol2")  # stored in float32 with precision="single" (options.py)
+
 
 @dataclass
 class ParticleSet:
@@ -98,6 +100,15 @@ class ParticleSet:
         self.pos_start = self.pos.copy()
         self.vel_start = self.vel.copy()
         self.rho_start = self.rho.copy()
+
+    def store_single(self) -> None:
+        """Keep SINGLE_FIELDS in float32 (FluidOptions.precision "single"); before ``reserve``."""
+        if self._store:
+            raise ValueError("precision: store the fields in single precision before reserving capacity")
+        for name in SINGLE_FIELDS:
+            setattr(self, name, np.ascontiguousarray(getattr(self, name), dtype=np.float32))
+        if self.vel_start is not None:
+            self.vel_start = self.vel.copy()
 
     @property
     def capacity(self) -> int:

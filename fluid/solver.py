@@ -137,12 +137,15 @@ class NeighbourList:
     which kept LLVM from vectorising them (the pair passes ran 20-25 % slower with int32
     rows).  ``rows`` is a view of storage of ``capacity`` rows, resized with set A.  A build
     writes each block of LIST_BLOCK rows into its own segment of ``index``, sized from the
-    counts of the last build plus SLACK; a block that outgrows its segment is counted all
-    the same and the build repeated with segments of the counted size (the first build
-    always is: no counts yet).  ``index`` is reallocated (HEADROOM above the segments' total)
+    counts of the last build plus a slack (SLACK and SLACK_ENTRIES, both doubled after a
+    build that had to be repeated, up to 8 times, and eased back by a tenth at each build
+    that fit: the fluid-solid list's blocks of few entries outgrew a fixed one at 570k); a block
+    that outgrows its segment is counted all the same and the build repeated with segments
+    of the counted size (the first build always is: no counts yet).  ``index`` is reallocated (HEADROOM above the segments' total)
     only when the segments outgrow it, or need less than a quarter of it."""
 
-    SLACK = 0.05  # a segment's room beyond the entries its block had at the last build
+    SLACK = 0.05  # a segment's room beyond the entries its block had at the last build (at least)
+    SLACK_MAX = 0.4  # at most, however often the blocks outgrow their segments
     SLACK_ENTRIES = 64  # and this many: a block of few entries (the walls' lists) grows by more than 5 %
     HEADROOM = 1.1  # index is allocated this much above the segments' total, so it is rarely reallocated
 
@@ -157,6 +160,7 @@ class NeighbourList:
         self.wide = False  # a build found a row spanning more than 2^16 particles: 32-bit entries from then on
         self.n_built = 0  # rows of the last build (their counts size the next one's segments)
         self.n_retries = 0  # builds repeated because a block outgrew its segment
+        self.slack = self.SLACK
         self.resize(n)
 
     def resize(self, n: int) -> None:
@@ -194,7 +198,8 @@ class NeighbourList:
         else:
             mean = float(self._rows[: self.n_built, 1].mean()) if self.n_built else 0.0
             blocks = list_block_needs(self._rows, min(self.n_built, n), n, mean, self._need)
-        total = int(segment_offsets(self._need, blocks, self.SLACK, self.SLACK_ENTRIES, self._offsets))
+        extra = int(self.SLACK_ENTRIES * self.slack / self.SLACK)  # grows with the slack: a block of few entries
+        total = int(segment_offsets(self._need, blocks, self.slack, extra, self._offsets))
         if total >= 2**31:
             raise MemoryError(f"neighbour list: {total} entries do not fit int32 indices")
         if total > self.index.shape[0] or total < self.index.shape[0] // 4 or self.index.dtype != dtype:
@@ -205,6 +210,7 @@ class NeighbourList:
         g = a_cells.grid
         flag = 1 if same else None
         self.resize(a.n)
+        retries_before, had_counts = self.n_retries, self.n_built > 0
         narrow = period is None and b.n > 0
         dtype = np.dtype(np.uint16 if narrow and not self.wide else np.uint32)
         self._segments(a.n, exact=False, dtype=dtype)
@@ -222,6 +228,10 @@ class NeighbourList:
             self.n_retries += 1
             self._segments(a.n, exact=True, dtype=dtype)
         self.n_built = a.n
+        if self.n_retries > retries_before and had_counts:  # the last build's counts were not enough: more room
+            self.slack = min(2.0 * self.slack, self.SLACK_MAX)
+        else:
+            self.slack = max(self.SLACK, 0.9 * self.slack)
 
 
 class Neighbourhood:
@@ -328,6 +338,10 @@ class FluidSolver:
         self.one_pass = options.scheme == "one_pass"
         if self.one_pass:
             fluid.add_step_start()
+        single = options.precision == "single"
+        if single:
+            fluid.store_single()
+        work = np.float32 if single else np.float64  # the density gradient's and shift's storage
         self.open_boundaries = tuple(open_boundaries)
         self._check_buffers(fluid)
         if self.open_boundaries:
@@ -406,9 +420,9 @@ class FluidSolver:
         antuono = options.delta is not None and options.delta_form == "antuono"
         fourtakas = options.delta is not None and options.delta_form == "fourtakas"
         self.hydro_t = np.stack([self.rho0_t, self.b_t, self.gamma_t], axis=1) if fourtakas else None
-        self._rho_grad = np.zeros((fluid.capacity, 2)) if antuono else None
+        self._rho_grad = np.zeros((fluid.capacity, 2), dtype=work) if antuono else None
         self.rho_grad = None if self._rho_grad is None else self._rho_grad[: fluid.n]
-        self._shift = np.zeros((fluid.capacity, 2)) if options.shifting is not None else None
+        self._shift = np.zeros((fluid.capacity, 2), dtype=work) if options.shifting is not None else None
         self.shift = None if self._shift is None else self._shift[: fluid.n]
         self.w_dx = kernel_w(1.0 / options.h_factor, options.h, self.cubic)  # W(dx) of the shifting's tensile term
         self._guard = np.zeros(3)

@@ -65,6 +65,7 @@ class Numerics:
     "one_pass" (eqs. 3 and 4 in one neighbour loop, fluid.integrator).  shifting: None or the
     coefficient of Lind et al. (2012)'s particle shifting (A = 2 theirs); in a one-phase scene with
     a free surface its particles shift only along the surface (div r < SHIFTING_SURFACE_DIVR).
+    precision: "double" or "single" (FluidOptions: velocities, pressures and rates in float32).
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
     scaled with, from the field DEPTH_FIELD), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a
@@ -99,6 +100,7 @@ class Numerics:
     mu_air: float = 1.8e-5
     scheme: str = "two_pass"
     shifting: float | None = None
+    precision: str = "double"
 
     def __post_init__(self) -> None:
         if hasattr(self, "wall_layers"):  # a study that builds its walls: None is what h_factor needs
@@ -121,6 +123,8 @@ class Numerics:
                 f"{REFUSED_C0_FACTOR:g}; 10 is the rule)")
         require(self.dt is None or self.dt_mode == "fixed", "dt",
                 f"is for dt_mode=fixed; dt_mode={self.dt_mode} takes each step from eqs. 17-19")
+        require(self.precision in ("double", "single"), "precision",
+                f"must be 'double' or 'single' (float32 velocities, pressures and rates), got {self.precision!r}")
         require(self.phases in (1, 2), "phases", f"must be 1 (water) or 2 (water and air), got {self.phases}")
         require(0 < self.rho_air <= RHO_WATER, "rho_air", f"must be in (0, {RHO_WATER:g}] kg/m^3: the light phase "
                 f"lies above the water (equal densities: a tracer phase, for the stability map), got {self.rho_air}")
@@ -273,4 +277,4 @@ class Numerics:
         return FluidOptions(dx=self.dx, phases=phases, h_factor=self.h_factor, kernel=self.kernel,
                             gravity=self.gravity, alpha=self.alpha, delta=self.delta, delta_form=self.delta_form,
                             wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting,
-                            shifting_surface=self.shifting_surface)
+                            shifting_surface=self.shifting_surface, precision=self.precision)

@@ -24,11 +24,12 @@ def _plate(theta0: float) -> np.ndarray:
     return np.column_stack([CENTRE[0] + c * b[:, 0] - s * b[:, 1], CENTRE[1] + s * b[:, 0] + c * b[:, 1]])
 
 
-def _dam_break(theta0: float = 0.0, skin: float = 0.02, scheme: str = "two_pass") -> FluidSolver:
+def _dam_break(theta0: float = 0.0, skin: float = 0.02, scheme: str = "two_pass",
+               precision: str = "double") -> FluidSolver:
     """A collapsing water column in a 0.5 x 0.4 m box with a plate (group 0) in its path."""
     eos = PhaseEOS(1000.0, 20.0)
     opt = FluidOptions(dx=DX, phases=(eos,), alpha=0.02, delta=0.1, delta_form="antuono", mu=(1e-3,),
-                       wall_shear="laminar", skin=skin, scheme=scheme)
+                       wall_shear="laminar", skin=skin, scheme=scheme, precision=precision)
     fp = lattice(0.0, 0.0, 0.2, 0.3, DX)
     c, s = math.cos(theta0), math.sin(theta0)
     rx, rz = fp[:, 0] - CENTRE[0], fp[:, 1] - CENTRE[1]
@@ -64,9 +65,9 @@ def _assert_same(a: dict, b: dict) -> None:
     assert not diff, f"differ after restore: {diff}"
 
 
-@pytest.mark.parametrize("scheme", ["two_pass", "one_pass"])
-def test_restored_steps_are_bit_exact(scheme):
-    solver = _dam_break(scheme=scheme)
+@pytest.mark.parametrize("scheme, precision", [("two_pass", "double"), ("one_pass", "double"), ("two_pass", "single")])
+def test_restored_steps_are_bit_exact(scheme, precision):
+    solver = _dam_break(scheme=scheme, precision=precision)
     motion = _motion(0.0)
     dt = 3e-4
     for _ in range(5):
