@@ -18,6 +18,7 @@ import numpy as np
 from .cells import CellGrid, bin_and_sort, gather_rows, max_displacement_sq
 from .eos import phase_tables, pressure_from_density
 from .equations import (
+    CANDIDATES_MAX,
     LIST_BLOCK,
     build_neighbour_list,
     continuity_pass,
@@ -156,6 +157,9 @@ class NeighbourList:
         self._offsets = np.zeros(blocks + 1, dtype=np.int64)
         self._need = np.zeros(blocks, dtype=np.int64)
         self._wide = np.zeros(blocks, dtype=np.int64)
+        threads = nb.config.NUMBA_NUM_THREADS  # the build's per-thread candidate buffers (equations.CANDIDATES_MAX)
+        self._scratch_pos = np.zeros((threads, 2, CANDIDATES_MAX))
+        self._scratch_j = np.zeros((threads, CANDIDATES_MAX), dtype=np.int64)
         self.index = np.zeros(0, dtype=np.uint16)
         self.wide = False  # a build found a row spanning more than 2^16 particles: 32-bit entries from then on
         self.n_built = 0  # rows of the last build (their counts size the next one's segments)
@@ -216,7 +220,8 @@ class NeighbourList:
         self._segments(a.n, exact=False, dtype=dtype)
         while True:
             overflow = build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag,
-                                            period, self._offsets, self.index, self.rows, self._need, self._wide)
+                                            period, self._offsets, self.index, self.rows, self._need, self._wide,
+                                            self._scratch_pos, self._scratch_j)
             blocks = -(-a.n // LIST_BLOCK)
             if dtype == np.uint16 and blocks and self._wide[:blocks].max() > 2**16:
                 self.wide = True  # a row's cells span more than 2^16 particles: 4-byte entries from now on

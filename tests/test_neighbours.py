@@ -110,6 +110,22 @@ def test_entries_widen_when_a_row_spans_more_than_16_bits():
         assert listed == set(map(tuple, truth.tolist())) | set(map(tuple, truth[:, ::-1].tolist()))
 
 
+def test_cells_of_many_candidates_are_scanned_in_place():
+    """A clump whose 3 x 3 cells hold more candidates than the build gathers at once
+    (equations.CANDIDATES_MAX) beside sparse water: both paths give the brute-force rows."""
+    from fluid.equations import CANDIDATES_MAX
+    rng = np.random.default_rng(6)
+    clump = rng.uniform(0.40, 0.45, size=(CANDIDATES_MAX + 500, 2))
+    sparse = rng.uniform(0.0, 1.0, size=(800, 2))
+    fluid = ParticleSet.build(np.concatenate([clump, sparse]), rho=1000.0, vol=1e-6, kind=KIND_FLUID)
+    grid = CellGrid.covering((-0.1, -0.1), (1.1, 1.1), 0.05)
+    nbh = Neighbourhood(grid, fluid, ParticleSet.empty(), 0.045)
+    assert nbh.rebuild(fluid, ParticleSet.empty()) is None
+    truth = _brute_pairs(fluid.pos, fluid.pos, nbh.radius, True)
+    assert max(len(t) for t in truth) > CANDIDATES_MAX
+    assert all(_listed(nbh.ff, i) == truth[i] for i in range(fluid.n))
+
+
 def test_periodic_lists_have_32_bit_entries():
     """Across a periodic side neighbours lie far apart in the sorted order: no base, 32-bit entries."""
     rng = np.random.default_rng(5)
