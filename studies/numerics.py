@@ -66,6 +66,9 @@ class Numerics:
     coefficient of Lind et al. (2012)'s particle shifting (A = 2 theirs); in a one-phase scene with
     a free surface its particles shift only along the surface (div r < SHIFTING_SURFACE_DIVR).
     precision: "double" or "single" (FluidOptions: velocities, pressures and rates in float32).
+    skin: the Verlet lists' margin beyond the kernel support, a fraction of it (FluidOptions.skin);
+    None: the study's SKIN (a wider skin rebuilds the lists less often and makes every pass
+    longer: a fast flow gains, a slow one loses; benchmarks/flowing_window.py, README).
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
     scaled with, from the field DEPTH_FIELD), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a
@@ -78,6 +81,7 @@ class Numerics:
     PAPER_DX: ClassVar[float | None] = None
     DEPTH_FIELD: ClassVar[str] = "depth"  # the parameter depth_scale comes from
     FREE_SURFACE: ClassVar[bool] = True  # a one-phase scene with a free surface at p = 0 (no background pressure)
+    SKIN: ClassVar[float] = 0.1  # the study's Verlet skin where ``skin`` is None (FluidOptions.skin)
 
     dx: float = 0.01
     h_factor: float = 1.5
@@ -101,6 +105,7 @@ class Numerics:
     scheme: str = "two_pass"
     shifting: float | None = None
     precision: str = "double"
+    skin: float | None = None
 
     def __post_init__(self) -> None:
         if hasattr(self, "wall_layers"):  # a study that builds its walls: None is what h_factor needs
@@ -123,6 +128,8 @@ class Numerics:
                 f"{REFUSED_C0_FACTOR:g}; 10 is the rule)")
         require(self.dt is None or self.dt_mode == "fixed", "dt",
                 f"is for dt_mode=fixed; dt_mode={self.dt_mode} takes each step from eqs. 17-19")
+        require(self.skin is None or 0.0 < self.skin <= 1.0, "skin", f"must be in (0, 1] (a fraction of the kernel "
+                f"support), got {self.skin}")
         require(self.precision in ("double", "single"), "precision",
                 f"must be 'double' or 'single' (float32 velocities, pressures and rates), got {self.precision!r}")
         require(self.phases in (1, 2), "phases", f"must be 1 (water) or 2 (water and air), got {self.phases}")
@@ -277,4 +284,5 @@ class Numerics:
         return FluidOptions(dx=self.dx, phases=phases, h_factor=self.h_factor, kernel=self.kernel,
                             gravity=self.gravity, alpha=self.alpha, delta=self.delta, delta_form=self.delta_form,
                             wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting,
-                            shifting_surface=self.shifting_surface, precision=self.precision)
+                            shifting_surface=self.shifting_surface, precision=self.precision,
+                            skin=self.SKIN if self.skin is None else self.skin)

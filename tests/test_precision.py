@@ -47,3 +47,26 @@ def test_single_precision_follows_double():
 def test_bad_precision_is_named():
     with pytest.raises(ValueError, match="precision"):
         _dam_break(precision="half")
+
+
+@pytest.mark.parametrize("values, field", [
+    ({"precision": "half"}, "precision"),
+    ({"skin": 0.0}, "skin"),
+    ({"skin": 1.5}, "skin"),
+])
+def test_numerics_refuses_bad_engine_options(values, field):
+    from studies import dam_break
+    from studies.params import ParameterError, resolve
+    with pytest.raises(ParameterError, match=rf"^{field}:"):
+        resolve(dam_break.Params, values)
+
+
+def test_speed_options_reach_the_engine():
+    """precision and skin set on a study (``--set``) are the engine's options; skin left out
+    is the study's SKIN."""
+    from studies import dam_break
+    from studies.params import resolve
+    p = resolve(dam_break.Params, {"precision": "single", "skin": 0.2})
+    opt = p.fluid_options(p.depth_scale)
+    assert opt.precision == "single" and opt.skin == 0.2
+    assert resolve(dam_break.Params, {}).fluid_options(p.depth_scale).skin == dam_break.Params.SKIN
