@@ -90,6 +90,8 @@ def capture(solver, into: FluidState | None = None) -> FluidState:
         state.scalars[name] = getattr(solver, name)
     state.scalars["solid_disp2"] = solver.nbh.solid_disp2
     state.scalars["n_builds"] = solver.nbh.n_builds
+    for name in ("ff", "fs", "sf"):  # the lists' slack sizes the next build's segments (their layout)
+        state.scalars[f"{name}.slack"] = getattr(solver.nbh, name).slack
     state.scalars["generation"] = solver.nbh.generation
     state.scalars["n_fluid"] = solver.fluid.n
     state.scalars["next_ident"] = solver.next_ident
@@ -124,6 +126,9 @@ def restore(solver, state: FluidState) -> None:
         setattr(solver, name, state.scalars[name])
     nbh.solid_disp2 = state.scalars["solid_disp2"]
     nbh.n_builds = state.scalars["n_builds"]
+    for name in ("ff", "fs", "sf"):
+        lst = getattr(nbh, name)
+        lst.slack = float(state.scalars.get(f"{name}.slack", lst.SLACK))
     nbh.generation = state.scalars["generation"]
     solver.next_ident = int(state.scalars.get("next_ident", solver.next_ident))
     for k in solver.lifecycle:
