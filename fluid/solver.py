@@ -142,8 +142,9 @@ class NeighbourList:
     build that had to be repeated, up to 8 times, and eased back by a tenth at each build
     that fit: the fluid-solid list's blocks of few entries outgrew a fixed one at 570k); a block
     that outgrows its segment is counted all the same and the build repeated with segments
-    of the counted size (the first build always is: no counts yet).  ``index`` is reallocated (HEADROOM above the segments' total)
-    only when the segments outgrow it, or need less than a quarter of it."""
+    of the counted size (the first build always is: no counts yet).  ``index`` is
+    reallocated (HEADROOM above the segments' total) only when the segments outgrow it, or
+    need less than a quarter of it."""
 
     SLACK = 0.05  # a segment's room beyond the entries its block had at the last build (at least)
     SLACK_MAX = 0.4  # at most, however often the blocks outgrow their segments
@@ -156,7 +157,7 @@ class NeighbourList:
         self._rows = np.zeros((self._cap, 3), dtype=np.uint32)  # start, count, base; unsigned: see above
         self._offsets = np.zeros(blocks + 1, dtype=np.int64)
         self._need = np.zeros(blocks, dtype=np.int64)
-        self._wide = np.zeros(blocks, dtype=np.int64)
+        self._width = np.zeros(blocks, dtype=np.int64)  # each block's widest row span (particles of set B)
         threads = nb.config.NUMBA_NUM_THREADS  # the build's per-thread candidate buffers (equations.CANDIDATES_MAX)
         self._scratch_pos = np.zeros((threads, 2, CANDIDATES_MAX))
         self._scratch_j = np.zeros((threads, CANDIDATES_MAX), dtype=np.int64)
@@ -220,10 +221,10 @@ class NeighbourList:
         self._segments(a.n, exact=False, dtype=dtype)
         while True:
             overflow = build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag,
-                                            period, self._offsets, self.index, self.rows, self._need, self._wide,
+                                            period, self._offsets, self.index, self.rows, self._need, self._width,
                                             self._scratch_pos, self._scratch_j)
             blocks = -(-a.n // LIST_BLOCK)
-            if dtype == np.uint16 and blocks and self._wide[:blocks].max() > 2**16:
+            if dtype == np.uint16 and blocks and self._width[:blocks].max() > 2**16:
                 self.wide = True  # a row's cells span more than 2^16 particles: 4-byte entries from now on
                 dtype = np.dtype(np.uint32)
                 self._segments(a.n, exact=False, dtype=dtype)

@@ -28,9 +28,10 @@ def test_single_precision_stores_the_rates_in_float32():
 
 def test_single_precision_follows_double():
     """After 400 steps (0.12 s, the column falling and the plate rising through it) every
-    particle is within 1e-4 dx of where the double-precision run puts it, and the pressure
-    field agrees to 1e-4 of its largest value (3e-6 and 2e-6 measured): float32 storage rounds at 6e-8, and the flow
-    amplifies it by no more than that over the run."""
+    particle is within 1e-4 dx of where the double-precision run puts it, and the velocity
+    and pressure fields agree to 1e-4 of their largest values (3e-6 dx, 2e-6 and 2e-6
+    measured): float32 storage rounds at 6e-8, which this flow amplifies about 50 times in
+    400 steps."""
     s_d, pos_d, vel_d, p_d = _run("double")
     s_s, pos_s, vel_s, p_s = _run("single")
     assert s_d.nbh.n_builds >= 3
