@@ -112,25 +112,29 @@ def prepare(dx: float) -> Path:
     return path
 
 
-CASE = r'''
-import json, pickle, sys, time
+# The saved window's scene with the study parameters of ``sets``, and a fresh solver on the
+# restored particles with its engine options (FluidOptions fields): every case alike, its lists
+# built at the window's start, so a skin, scheme or precision change fits.  Shared by CASE and MEMORY.
+RESTORED = r'''
+import json, pickle, sys
 sys.path.insert(0, {root!r})
 from dataclasses import replace
 from studies.dam_break import Params, build
 from fluid.options import FluidOptions
+from fluid.solver import FluidSolver
 saved = pickle.load(open({path!r}, "rb"))
 sets = json.loads({sets!r})
 engine = {{k: v for k, v in sets.items() if k in FluidOptions.__dataclass_fields__}}
 study = {{k: v for k, v in sets.items() if k not in engine}}
-p = Params(dx=saved["dx"], **({kernel!r} | saved["tank"] | study))
-scene = build(p)
+scene = build(Params(dx=saved["dx"], **({kernel!r} | saved["tank"] | study)))
 solver = scene.solver
 solver.restore_state(saved["state"])
-# a fresh solver on the restored particles, with the engine options asked for (every case
-# alike: its lists are built at the window's start, so a skin or scheme change fits)
-from fluid.solver import FluidSolver
 solver = FluidSolver(solver.fluid, solver.solid, replace(solver.opt, **engine), solver.domain_lo, solver.domain_hi)
 solver.t = saved["t"]
+'''
+
+CASE = RESTORED + r'''
+import time
 times = {{}}
 inner = {{}}  # the rebuild's parts: the cell sort of both sets and the three list builds
 def timed(name, fn, into=times):
@@ -229,21 +233,10 @@ def compare(dx: float, steps: int, repeats: int, sets: dict, scheme: str) -> dic
 
 
 MEMORY = r'''
-import json, pickle, resource, sys
-sys.path.insert(0, {root!r})
+import resource
 base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-from dataclasses import replace
-from studies.dam_break import Params, build
-from fluid.options import FluidOptions
-from fluid.solver import FluidSolver
-saved = pickle.load(open({path!r}, "rb"))
-sets = json.loads({sets!r})
-engine = {{k: v for k, v in sets.items() if k in FluidOptions.__dataclass_fields__}}
-scene = build(Params(dx=saved["dx"], **({kernel!r} | saved["tank"] | {{k: v for k, v in sets.items() if k not in engine}})))
-s = scene.solver
-s.restore_state(saved["state"])
-if engine:  # a fresh solver on the restored particles with the engine options asked for (as ``time``)
-    s = FluidSolver(s.fluid, s.solid, replace(s.opt, **engine), s.domain_lo, s.domain_hi)
+''' + RESTORED + r'''
+s = solver
 for _ in range(20):
     s.step(scene.dt)
 rows = {{}}

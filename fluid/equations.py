@@ -123,7 +123,7 @@ def _append_gathered(i, xi, zi, cx, cz, cj, m, r2max, same, index, cur, end):
 
 
 @nb.njit(cache=True, parallel=True)
-def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, offsets, index, rows, need, wide,
+def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, offsets, index, rows, need, widths,
                          scratch_pos, scratch_j):
     """Compressed rows of the particles j of set B within ``radius`` of each particle i of set
     A (j != i when ``same`` is given), gathered from the 3 x 3 cells around i's cell: row i is
@@ -139,9 +139,9 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
     particle at 148k); a cell of more candidates is scanned in place.  In a domain periodic
     in x the columns wrap, each cell is scanned apart, and base is 0.  Block b of LIST_BLOCK
     rows is built by one thread into index[offsets[b] : offsets[b + 1]]; need[b] gets the
-    entries it found, wide[b] its largest width.  Returns whether a block overflowed its
+    entries it found, widths[b] its largest width.  Returns whether a block overflowed its
     segment (its rows are counted all the same; the caller resizes the segments by ``need``
-    and builds again); the caller compares wide with its index's range."""
+    and builds again); the caller compares widths with its index's range."""
     r2max = radius * radius
     n = apos.shape[0]
     nblocks = (n + LIST_BLOCK - 1) // LIST_BLOCK
@@ -199,7 +199,7 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
             rows[i, 1] = cur - first
             rows[i, 2] = base
         need[b] = cur - offsets[b]
-        wide[b] = width
+        widths[b] = width
     overflow = False
     for b in range(nblocks):
         overflow |= need[b] > offsets[b + 1] - offsets[b]

@@ -2,7 +2,7 @@
 
 A ``ParticleSet`` holds float64 positions (m), velocities (m/s),
 accelerations (m/s^2), density (kg/m^3), pressure (Pa) and mass (kg per metre
-of span, 2D), with int8 ``phase`` and ``kind`` and int32 ``group`` and ``ident``.  The
+of span, 2D; SINGLE_FIELDS in float32 after ``store_single``), with int8 ``phase`` and ``kind`` and int32 ``group`` and ``ident``.  The
 engine keeps two sets, fluid and solid (the named sets of SPHinXsys), so that
 each relation (fluid-fluid, fluid-solid, solid-fluid) gathers only the pairs
 that matter, and walls that never move are binned once.

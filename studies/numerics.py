@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from fluid import FluidOptions
+from fluid.options import PRECISIONS
 from fluid.kernels import SUPPORT_FACTOR
 
 from .params import ParameterError, ParameterWarning, require
@@ -67,7 +68,7 @@ class Numerics:
     a free surface its particles shift only along the surface (div r < SHIFTING_SURFACE_DIVR).
     precision: "double" or "single" (FluidOptions: velocities, pressures and rates in float32).
     skin: the Verlet lists' margin beyond the kernel support, a fraction of it (FluidOptions.skin);
-    None: the study's SKIN (a wider skin rebuilds the lists less often and makes every pass
+    None: the engine's default, 0.1 (a wider skin rebuilds the lists less often and makes every pass
     longer: a fast flow gains, a slow one loses; benchmarks/flowing_window.py, README).
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
@@ -81,7 +82,6 @@ class Numerics:
     PAPER_DX: ClassVar[float | None] = None
     DEPTH_FIELD: ClassVar[str] = "depth"  # the parameter depth_scale comes from
     FREE_SURFACE: ClassVar[bool] = True  # a one-phase scene with a free surface at p = 0 (no background pressure)
-    SKIN: ClassVar[float] = 0.1  # the study's Verlet skin where ``skin`` is None (FluidOptions.skin)
 
     dx: float = 0.01
     h_factor: float = 1.5
@@ -130,8 +130,8 @@ class Numerics:
                 f"is for dt_mode=fixed; dt_mode={self.dt_mode} takes each step from eqs. 17-19")
         require(self.skin is None or 0.0 < self.skin <= 1.0, "skin", f"must be in (0, 1] (a fraction of the kernel "
                 f"support), got {self.skin}")
-        require(self.precision in ("double", "single"), "precision",
-                f"must be 'double' or 'single' (float32 velocities, pressures and rates), got {self.precision!r}")
+        require(self.precision in PRECISIONS, "precision",
+                f"must be one of {PRECISIONS} (single: float32 velocities, pressures and rates), got {self.precision!r}")
         require(self.phases in (1, 2), "phases", f"must be 1 (water) or 2 (water and air), got {self.phases}")
         require(0 < self.rho_air <= RHO_WATER, "rho_air", f"must be in (0, {RHO_WATER:g}] kg/m^3: the light phase "
                 f"lies above the water (equal densities: a tracer phase, for the stability map), got {self.rho_air}")
@@ -285,4 +285,4 @@ class Numerics:
                             gravity=self.gravity, alpha=self.alpha, delta=self.delta, delta_form=self.delta_form,
                             wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting,
                             shifting_surface=self.shifting_surface, precision=self.precision,
-                            skin=self.SKIN if self.skin is None else self.skin)
+                            **({} if self.skin is None else {"skin": self.skin}))

@@ -64,10 +64,12 @@ def test_numerics_refuses_bad_engine_options(values, field):
 
 def test_speed_options_reach_the_engine():
     """precision and skin set on a study (``--set``) are the engine's options; skin left out
-    is the study's SKIN."""
+    is the engine's default."""
     from studies import dam_break
     from studies.params import resolve
     p = resolve(dam_break.Params, {"precision": "single", "skin": 0.2})
     opt = p.fluid_options(p.depth_scale)
     assert opt.precision == "single" and opt.skin == 0.2
-    assert resolve(dam_break.Params, {}).fluid_options(p.depth_scale).skin == dam_break.Params.SKIN
+    from fluid.options import FluidOptions
+    assert resolve(dam_break.Params, {}).fluid_options(p.depth_scale).skin == FluidOptions.__dataclass_fields__[
+        "skin"].default
