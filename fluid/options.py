@@ -42,8 +42,8 @@ class FluidOptions:
     used) stored in float32, positions, densities and masses in float64 (a position or a
     density integrated in float32 would lose the step's increment: 1e-4 m/s in 1 m/s is
     resolved, a density change of 1e-5 in 1000 kg/m^3 is not); every sum is still taken in
-    float64.  It halves those arrays' memory (18 bytes a particle of 275); it is not faster: the
-    conversions cost more than the bytes save (5-7 % slower in the flowing window, README).
+    float64.  It halves those arrays' memory (18 bytes a particle of 275); it is not faster (5-7 % slower in
+    the flowing window, README; why is not yet measured).
     """
 
     dx: float
