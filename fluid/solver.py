@@ -33,7 +33,7 @@ from .equations import (
     wall_pass,
     wrap_positions,
 )
-from .integrator import (GUARD_MESSAGES, GUARD_OK, GUARD_OUTSIDE, apply_shift, density_drift, keep_start,
+from .integrator import (GUARD_DENSITY, GUARD_MESSAGES, GUARD_OK, GUARD_OUTSIDE, apply_shift, density_drift, keep_start,
                          kick_and_guard, kick_drift, pec_update)
 from .kernels import cubic_flag, kernel_w
 from .open_boundary import (OpenBoundary, boundary_table, buffer_update_pass, freeze_buffers, mode_table,
@@ -657,7 +657,12 @@ class FluidSolver:
     def _check_guard(self) -> None:
         code = int(self._guard[1])
         if code != GUARD_OK:
-            self._fail(GUARD_MESSAGES[code], self.fluid, int(self._guard[2]))
+            reason = GUARD_MESSAGES[code]
+            if code == GUARD_DENSITY:
+                lo, hi = self.opt.rho_band
+                reason += (f" ({lo:g}-{hi:g} rho0: an impact too violent for c0, or a blow-up; rho_band widens "
+                           "the band, a larger c0_factor softens the impact)")
+            self._fail(reason, self.fluid, int(self._guard[2]))
 
     def _finish_step(self, dt: float) -> None:
         """Particle shifting where asked, loads on the groups, the clock and the statistics."""

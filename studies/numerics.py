@@ -70,6 +70,11 @@ class Numerics:
     skin: the Verlet lists' margin beyond the kernel support, a fraction of it (FluidOptions.skin);
     None: the engine's default, 0.1 (a wider skin rebuilds the lists less often and makes every pass
     longer: a fast flow gains, a slow one loses; benchmarks/flowing_window.py, README).
+    rho_band: the run guard's density band (low, high) as fractions of rho0 (FluidOptions.rho_band);
+    None: the engine's default, 0.8-1.2.  A violent impact can pass it for a few steps: the dam
+    break with no-slip walls at dt = 1e-4 s reaches 1.24 rho0 at its second impact and recovers
+    within 0.02 t* (benchmarks/issue14/density_peak.py, README); DualSPHysics's default band is
+    0.7-1.3 (RhopOutMin/Max, where it removes the particle instead of stopping).
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
     scaled with, from the field DEPTH_FIELD), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a
@@ -106,6 +111,7 @@ class Numerics:
     shifting: float | None = None
     precision: str = "double"
     skin: float | None = None
+    rho_band: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         if hasattr(self, "wall_layers"):  # a study that builds its walls: None is what h_factor needs
@@ -130,6 +136,12 @@ class Numerics:
                 f"is for dt_mode=fixed; dt_mode={self.dt_mode} takes each step from eqs. 17-19")
         require(self.skin is None or 0.0 < self.skin <= 1.0, "skin", f"must be in (0, 1] (a fraction of the kernel "
                 f"support), got {self.skin}")
+        if self.rho_band is not None:
+            require(isinstance(self.rho_band, (list, tuple)) and len(self.rho_band) == 2, "rho_band",
+                    f"must be two fractions of rho0, [low, high], got {self.rho_band!r}")
+            self.rho_band = (float(self.rho_band[0]), float(self.rho_band[1]))
+            require(0.0 < self.rho_band[0] < 1.0 < self.rho_band[1] < 10.0, "rho_band",
+                    f"need 0 < low < 1 < high < 10 (fractions of rho0; the default is 0.8, 1.2), got {self.rho_band}")
         require(self.precision in PRECISIONS, "precision",
                 f"must be one of {PRECISIONS} (single: float32 velocities, pressures and rates), got {self.precision!r}")
         require(self.phases in (1, 2), "phases", f"must be 1 (water) or 2 (water and air), got {self.phases}")
@@ -285,4 +297,5 @@ class Numerics:
                             gravity=self.gravity, alpha=self.alpha, delta=self.delta, delta_form=self.delta_form,
                             wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting,
                             shifting_surface=self.shifting_surface, precision=self.precision,
-                            **({} if self.skin is None else {"skin": self.skin}))
+                            **({} if self.skin is None else {"skin": self.skin}),
+                            **({} if self.rho_band is None else {"rho_band": self.rho_band}))

@@ -7,7 +7,7 @@ import math
 import re
 import tomllib
 from pathlib import Path
-from typing import Any, get_args, get_type_hints
+from typing import Any, get_args, get_origin, get_type_hints
 
 
 class ParameterError(ValueError):
@@ -20,6 +20,12 @@ class ParameterWarning(UserWarning):
 
 def _convert(name: str, text: Any, kind: type) -> Any:
     options = get_args(kind)
+    if get_origin(kind) is tuple:  # a fixed-length tuple: "a,b", "[a, b]" or a TOML list
+        items = text if isinstance(text, (list, tuple)) else str(text).strip().strip("[]()").split(",")
+        if len(items) != len(options):
+            raise ParameterError(f"{name}: cannot read {text!r} as {len(options)} values ({kind})")
+        return tuple(_convert(name, item.strip() if isinstance(item, str) else item, k)
+                     for item, k in zip(items, options))
     if options:  # Optional[...] / unions: try each non-None type
         if text is None or (isinstance(text, str) and text.lower() in ("none", "null", "")):
             if type(None) in options:

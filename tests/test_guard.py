@@ -1,5 +1,6 @@
 """A run that blows up stops with step, time and particle, and leaves readable output."""
 import h5py
+import pytest
 import numpy as np
 
 from coupling import run_scene
@@ -27,3 +28,25 @@ def test_nan_stops_the_run(tmp_path):
     scene.solver.fluid.rho[5] = np.nan
     result = run_scene(scene, tmp_path, progress=False)
     assert result.error is not None and "non-finite" in result.error
+
+
+def test_density_band_is_the_studys(tmp_path):
+    """A particle at 1.25 rho0 stops the run in the default band (0.8-1.2 rho0, named in the
+    message); with the study's rho_band = (0.7, 1.3) the same start runs its steps."""
+    def start(band):
+        scene = build(Params(dx=0.01, t_end=0.003, rho_band=band))
+        fluid = scene.solver.fluid
+        k = int(np.argmin(np.hypot(fluid.pos[:, 0] - 0.3, fluid.pos[:, 1] - 0.15)))  # inside the column
+        fluid.rho[k] = 1.25 * 1000.0
+        return scene
+    stopped = run_scene(start(None), tmp_path / "default", progress=False)
+    assert stopped.error is not None and "density outside the sane band (0.8-1.2 rho0" in stopped.error
+    wide = run_scene(start([0.7, 1.3]), tmp_path / "wide", progress=False)
+    assert wide.error is None and wide.n_steps >= 10
+
+
+def test_bad_density_band_is_named():
+    from studies.params import ParameterError, resolve
+    for band in ([1.1, 1.3], [0.8], "wide"):
+        with pytest.raises(ParameterError, match=r"^rho_band:"):
+            resolve(Params, {"rho_band": band})
