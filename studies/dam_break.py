@@ -30,8 +30,8 @@ from .fields import enclosed_cavities
 from .params import require
 from .plots import curves, particles
 from .numerics import Numerics
-from .pressure_analysis import (FRONT_WINDOW, NOISE_CUTOFF, RMS_WINDOW, dominant_period, first_peak, front_arrival,
-                                front_rms_rel, noise_rms, rms_against, smoothed)
+from .pressure_analysis import (FRONT_WINDOW, NOISE_CUTOFF, PRE_IMPACT_WINDOW, RMS_WINDOW, dominant_period,
+                                first_peak, front_arrival, front_rms_rel, noise_rms, rms_against, smoothed)
 from .registry import Study
 from .tank import water_in_box
 
@@ -237,12 +237,15 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
                                 f"{', '.join(f'{z:g}' for z in DECOURCY_SENSORS)} H (P1..P4) and "
                                 f"{BUCHNER_SENSORS['p_upper'][1]} H (upper Buchner sensor)",
                      "tank": f"{p.tank:.4g} m x {p.height:.4g} m (lid at {p.height / p.H:.3g} H)"}
+    figures["rms_t2_6_definition"] = (f"the same over t* in {list(PRE_IMPACT_WINDOW)}, before the second impact, "
+                                      "whose window (t* 6-7) moves by +-0.02-0.05 under a 3 % change of dt")
     figures["reference_spread_definition"] = ("largest rms of one reference against another (De Courcy, "
                                               "TrixiParticles WCSPH and EDAC at H/dp = 400) over the same window")
     for k in range(1, 5):
         ps = s[f"p{k}"] / scale
         ref = load_reference(f"decourcy2024_dsph_pressure_P{k}.csv")
         figures[f"p{k}_rms_vs_decourcy"] = rms_against(ts, ps, ref)
+        figures[f"p{k}_rms_vs_decourcy_t2_6"] = rms_against(ts, ps, ref, PRE_IMPACT_WINDOW)
         peers = [load_reference(f"trixiparticles_{m}400_pressure_P{k}.csv") for m in ("wcsph", "edac")]
         figures[f"p{k}_rms_vs_trixiparticles_wcsph400"] = rms_against(ts, ps, peers[0])
         figures[f"p{k}_reference_spread"] = reference_spread([ref] + peers)

@@ -10,6 +10,10 @@ from scipy.signal import butter, sosfiltfilt
 from .tank import moving_average
 
 RMS_WINDOW = (2.0, 7.0)  # t*: the window of the rms figures (issue 11)
+# t*: before the second impact.  After it (t* 6-7) the rms moves by +-0.02-0.05 under a
+# 3 % change of dt (benchmarks/issue11/dam_break_ensemble.py): a figure over 2-6 compares
+# numerics without that window's chaos.
+PRE_IMPACT_WINDOW = (2.0, 6.0)
 RMS_SPACING = 0.01  # t*: the reference's sampling, at which the simulation is read for the rms
 SPIKE_WIDTH = 0.01  # t*: contact spikes up to this long are removed before a peak is sought
 NOISE_CUTOFF = 4.0  # 1/t*: high-pass cut-off of the noise figure (period 0.25 t*)
