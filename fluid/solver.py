@@ -660,8 +660,8 @@ class FluidSolver:
             reason = GUARD_MESSAGES[code]
             if code == GUARD_DENSITY:
                 lo, hi = self.opt.rho_band
-                reason += (f" ({lo:g}-{hi:g} rho0: an impact too violent for c0, or a blow-up; rho_band widens "
-                           "the band, a larger c0_factor softens the impact)")
+                reason += (f" ({lo:g}-{hi:g} rho0: a blow-up, or an impact or a tension too violent for c0; "
+                           "rho_band widens the band, a larger c0_factor lowers the density's excursion)")
             self._fail(reason, self.fluid, int(self._guard[2]))
 
     def _finish_step(self, dt: float) -> None:
