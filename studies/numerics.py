@@ -139,9 +139,7 @@ class Numerics:
         if self.rho_band is not None:
             require(isinstance(self.rho_band, (list, tuple)) and len(self.rho_band) == 2, "rho_band",
                     f"must be two fractions of rho0, [low, high], got {self.rho_band!r}")
-            self.rho_band = (float(self.rho_band[0]), float(self.rho_band[1]))
-            require(0.0 < self.rho_band[0] < 1.0 < self.rho_band[1] < 10.0, "rho_band",
-                    f"need 0 < low < 1 < high < 10 (fractions of rho0; the default is 0.8, 1.2), got {self.rho_band}")
+            self.rho_band = (float(self.rho_band[0]), float(self.rho_band[1]))  # its range: FluidOptions
         require(self.precision in PRECISIONS, "precision",
                 f"must be one of {PRECISIONS} (single: float32 velocities, pressures and rates), got {self.precision!r}")
         require(self.phases in (1, 2), "phases", f"must be 1 (water) or 2 (water and air), got {self.phases}")

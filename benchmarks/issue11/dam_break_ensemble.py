@@ -24,20 +24,19 @@ from pathlib import Path
 import numpy as np
 from scipy.ndimage import median_filter
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1]))
+sys.path.insert(0, str(HERE))
 
-import studies.numerics as numerics  # noqa: E402
 from coupling.output import read_series  # noqa: E402
-from fluid.eos import PhaseEOS  # noqa: E402
+from dam_break_windows import WINDOWS, study_overrides, window_errors  # noqa: E402
 from studies.dam_break import Params, load_reference  # noqa: E402
 from studies.params import resolve  # noqa: E402
 from studies.pressure_analysis import moving_average, rms_against  # noqa: E402
 from studies.runner import run_study  # noqa: E402
 from studies.tank import RHO_WATER  # noqa: E402
 
-WINDOWS = ((2, 7), (2, 3), (3, 6), (6, 7))
-LATE = (6, 7)
+LATE = WINDOWS[-1]
 FILTERS = (("median 0.01", 0.01), ("median 0.03", 0.03), ("mean 0.05", 0.05))
 
 
@@ -49,22 +48,16 @@ def member_values(overrides: dict, factor: float) -> dict:
     return overrides | {"dt": factor * p.step}
 
 
-def window_errors(folder: Path, H: float) -> dict[str, list[float]]:
-    """Sensor name -> rms against De Courcy over each of WINDOWS (the study's measure); and
-    "P4 filtered" -> P4's rms over LATE after each of FILTERS."""
+def late_filtered(folder: Path, H: float) -> list[float]:
+    """P4's rms against De Courcy over LATE after each of FILTERS."""
     s = read_series(folder)
     ts = s["time"] / np.sqrt(H / 9.81)
-    out = {}
-    for k in range(1, 5):
-        ref = load_reference(f"decourcy2024_dsph_pressure_P{k}.csv")
-        out[f"P{k}"] = [rms_against(ts, s[f"p{k}"] / (RHO_WATER * 9.81 * H), ref, w) for w in WINDOWS]
     p4 = s["p4"] / (RHO_WATER * 9.81 * H)
     step = float(np.median(np.diff(ts)))
-    filtered = [median_filter(p4, size=max(1, round(w / step)), mode="nearest") if name.startswith("median")
-                else moving_average(ts, p4, w) for name, w in FILTERS]
-    out["P4 filtered"] = [rms_against(ts, f, load_reference("decourcy2024_dsph_pressure_P4.csv"), LATE)
-                          for f in filtered]
-    return out
+    ref = load_reference("decourcy2024_dsph_pressure_P4.csv")
+    return [rms_against(ts, median_filter(p4, size=max(1, round(w / step)), mode="nearest")
+                        if name.startswith("median") else moving_average(ts, p4, w), ref, LATE)
+            for name, w in FILTERS]
 
 
 def main() -> None:
@@ -73,11 +66,7 @@ def main() -> None:
     ap.add_argument("--factors", default="0.97,0.99,1,1.01,1.03")
     ap.add_argument("sets", nargs="*", help="KEY=VALUE study parameters (JSON values), gamma=G")
     a = ap.parse_intermixed_args()
-    sets = dict(kv.split("=", 1) for kv in a.sets)
-    gamma = float(sets.pop("gamma", 7.0))
-    numerics.water_eos = lambda c0, pb=0.0: PhaseEOS(rho0=RHO_WATER, c0=c0, gamma=gamma, p_background=pb)
-    overrides = {k: json.loads(v) for k, v in sets.items()}
-    overrides.setdefault("dx", 0.005)
+    gamma, overrides = study_overrides(a.sets)
     H = float(overrides.get("H", 0.3))
     rows, members = [], {}
     for f in (float(x) for x in a.factors.split(",")):
@@ -85,7 +74,7 @@ def main() -> None:
         summary = folder / "summary.json"
         if not (summary.exists() and json.loads(summary.read_text()).get("status") == "completed"):
             run_study("dam_break", member_values(overrides, f), folder, progress=False, overwrite=True)
-        members[f] = window_errors(folder, H)
+        members[f] = window_errors(folder, H) | {"P4 filtered": late_filtered(folder, H)}
     head = "| sensor | member | " + " | ".join(f"t* {w[0]}-{w[1]}" for w in WINDOWS) + " |"
     rows += [f"Dam break ensemble, gamma {gamma:g}, {overrides}; time-step factors {a.factors}",
              "(rms of P/(rho g H) against De Courcy et al. 2024)", "", head, "|---|---|" + "---|" * len(WINDOWS)]

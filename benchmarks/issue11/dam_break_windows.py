@@ -28,29 +28,39 @@ from studies.runner import run_study  # noqa: E402
 from studies.tank import RHO_WATER  # noqa: E402
 
 
-def main() -> None:
-    out = Path(sys.argv[1])
-    sets = dict(kv.split("=", 1) for kv in sys.argv[2:])
+WINDOWS = ((2, 7), (2, 3), (3, 6), (6, 7))  # t*: the whole rms window, first impact, plateau, after the second impact
+
+
+def study_overrides(pairs: list[str]) -> tuple[float, dict]:
+    """KEY=VALUE pairs (JSON values) to (gamma, study parameters); gamma=G sets water's eq. 7
+    exponent for the runs of this process (default 7), and dx defaults to 0.005."""
+    sets = dict(kv.split("=", 1) for kv in pairs)
     gamma = float(sets.pop("gamma", 7.0))
     numerics.water_eos = lambda c0, pb=0.0: PhaseEOS(rho0=RHO_WATER, c0=c0, gamma=gamma, p_background=pb)
     overrides = {k: json.loads(v) for k, v in sets.items()}
-    run_study("dam_break", overrides | {"dx": overrides.get("dx", 0.005)}, out, progress=False, overwrite=True)
-    s = json.loads((out / "summary.json").read_text())
-    print(f"gamma {gamma} {sets}:")
-    windows(out, float(overrides.get("H", 0.3)))
-    print(f"  summary p4_rms_vs_decourcy {s.get('p4_rms_vs_decourcy')}, front {s.get('front_arrival_t')}")
+    return gamma, {"dx": 0.005} | overrides
 
 
-def windows(out: Path, H: float) -> None:
-    """Print each sensor's rms against De Courcy (the study's own measure, rms_against) over
-    t* 2-7 and its windows 2-3, 3-6, 6-7."""
+def window_errors(out: Path, H: float) -> dict[str, list[float]]:
+    """Sensor name (P1..P4) -> its rms against De Courcy over each of WINDOWS (the study's own
+    measure, rms_against)."""
     s = read_series(out)
     ts = s["time"] / np.sqrt(H / 9.81)
-    print("  rms vs De Courcy over t* 2-7, 2-3, 3-6, 6-7")
-    for k in range(1, 5):
-        ref = load_reference(f"decourcy2024_dsph_pressure_P{k}.csv")
-        p = s[f"p{k}"] / (1000.0 * 9.81 * H)
-        print(f"  P{k} " + " ".join(f"{rms_against(ts, p, ref, w):.3f}" for w in ((2, 7), (2, 3), (3, 6), (6, 7))))
+    return {f"P{k}": [rms_against(ts, s[f"p{k}"] / (RHO_WATER * 9.81 * H),
+                                  load_reference(f"decourcy2024_dsph_pressure_P{k}.csv"), w) for w in WINDOWS]
+            for k in range(1, 5)}
+
+
+def main() -> None:
+    out = Path(sys.argv[1])
+    gamma, overrides = study_overrides(sys.argv[2:])
+    run_study("dam_break", overrides, out, progress=False, overwrite=True)
+    s = json.loads((out / "summary.json").read_text())
+    print(f"gamma {gamma} {overrides}:")
+    print("  rms vs De Courcy over t* " + ", ".join(f"{a}-{b}" for a, b in WINDOWS))
+    for name, errors in window_errors(out, float(overrides.get("H", 0.3))).items():
+        print(f"  {name} " + " ".join(f"{v:.3f}" for v in errors))
+    print(f"  summary p4_rms_vs_decourcy {s.get('p4_rms_vs_decourcy')}, front {s.get('front_arrival_t')}")
 
 
 if __name__ == "__main__":

@@ -2,16 +2,14 @@
 
     python benchmarks/issue14/density_peak.py OUT.csv [KEY=VALUE ...]
 
-Runs the dam break study's scene (its defaults, with the KEY=VALUE Numerics fields, e.g.
-mu=0.001 wall_shear=laminar) and writes, every 10 steps, t* = t sqrt(g/H), the largest fluid
+Runs the dam break study's scene (dx = 0.005 and its defaults, with the KEY=VALUE study
+parameters as ``--set`` reads them, e.g. mu=0.001 wall_shear=laminar) and writes, every 10 steps, t* = t sqrt(g/H), the largest fluid
 density / rho0, where it is (x, z, m), the largest fluid pressure / (rho g H), the largest
 speed / sqrt(g H) and the speed of the densest particle.  A run the guard stops ends the file
-with the stop's message.  ``band=LO,HI`` widens the guard's density band (fraction of rho0;
-the engine's default is 0.8,1.2) to see whether a density excursion recovers or runs away.
+with the stop's message.  ``rho_band=LO,HI`` widens the guard's density band (fractions of
+rho0; the engine's default is 0.8,1.2) to see whether a density excursion recovers or runs away.
 """
 import csv
-import dataclasses
-import json
 import math
 import sys
 
@@ -19,25 +17,14 @@ import numpy as np
 
 from fluid.solver import SimulationError
 from studies.dam_break import Params, build
-
-
-def value(text: str):
-    """A KEY=VALUE value: JSON where it parses (numbers, null, true), else the string."""
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError:
-        return text
+from studies.params import parse_overrides, resolve
 
 
 def main() -> None:
     out = sys.argv[1]
-    fields = {k: value(v) for k, v in (a.split("=", 1) for a in sys.argv[2:])}
-    band = fields.pop("band", None)
-    p = Params(dx=0.005, **fields)
+    p = resolve(Params, {"dx": "0.005"} | parse_overrides(sys.argv[2:]))
     sc = build(p)
     s = sc.solver
-    if band is not None:
-        s.opt = dataclasses.replace(s.opt, rho_band=tuple(float(b) for b in band.split(",")))
     f = s.fluid
     rho0, g, H = 1000.0, p.g, p.H
     ts = math.sqrt(H / g)
