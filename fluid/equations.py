@@ -311,9 +311,24 @@ def _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, f
     return div, diff
 
 
+def pair_viscosities(mu, form: str = "sum") -> np.ndarray:
+    """The laminar term's viscosity of each pair of phases (Pa s), (n, n) for the n phases'
+    viscosities ``mu``: "sum" mu_a + mu_b (Morris et al. 1997), "harmonic" 4 mu_a mu_b /
+    (mu_a + mu_b), twice Hu & Adams (2006)'s harmonic mean (0 where both are 0).  Both are
+    2 mu for a pair of one phase."""
+    m = np.asarray(mu, dtype=np.float64).reshape(-1)
+    total = m[:, None] + m[None, :]
+    if form == "sum":
+        return total
+    if form == "harmonic":
+        prod = 4.0 * m[:, None] * m[None, :]
+        return np.divide(prod, total, out=np.zeros_like(total), where=total > 0)
+    raise ValueError(f"mu_across_phases: must be 'sum' or 'harmonic', got {form!r}")
+
+
 @nb.njit(cache=True, inline="always")
 def _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2, fmass, fphase,
-                         c0_t, alpha, mu_t, h, eta2):
+                         c0_t, alpha, alpha_within, mu_t, h, eta2):
     """Fluid neighbour j's share of eq. 4's sums for particle i (pressure, artificial and
     laminar viscosity; see momentum_pass), shared by momentum_pass and fused_pass."""
     s = -(pvi + fpvol2[j]) * inv_mi
@@ -323,11 +338,14 @@ def _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, f
         # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
         # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
         ur = min(uij * dx + wij * dz, 0.0)
-        s += fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
+        art = fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
+        if alpha_within is not None:  # within a phase only (pruned unless two phases ask for it)
+            art *= fphase[j] == phi
+        s += art
     ax = s * f * dx
     az = s * f * dz
     if mu_t is not None:
-        v = fmass[j] * (mu_t[phi] + mu_t[fphase[j]]) * f * r2 / (rhoi * frho[j] * (r2 + eta2))
+        v = fmass[j] * mu_t[phi, fphase[j]] * f * r2 / (rhoi * frho[j] * (r2 + eta2))
         ax += v * uij
         az += v * wij
     return ax, az
@@ -343,7 +361,7 @@ def _momentum_wall_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, wghost
     ax = s * f * dx
     az = s * f * dz
     if mu_t is not None and wall_lam is not None:
-        v = wmass[j, phi] * 2.0 * mu_t[phi] * f * r2 / (rhoi * wrho[j, phi] * (r2 + eta2))
+        v = wmass[j, phi] * mu_t[phi, phi] * f * r2 / (rhoi * wrho[j, phi] * (r2 + eta2))
         ax += v * (ui - wghost[j, phi, 0])
         az += v * (wi - wghost[j, phi, 1])
     return ax, az
@@ -412,22 +430,30 @@ def continuity_pass(
 
 
 @nb.njit(cache=True, inline="always")
-def _wall_state(k, ph, sw, sp, su, sv, svel, svol, rho0_t, b_t, gamma_t, pb_t, wrho_out, wp_out, wghost_out,
+def _wall_state(k, ph, sw, p, su, sv, svel, svol, rho0_t, b_t, gamma_t, pb_t, wrho_out, wp_out, wghost_out,
                 wmass_out, wpvol2_out):
-    """One wall particle's state as seen by phase ph, from that phase's kernel sums (eq. 8)."""
+    """One wall particle's state as seen by phase ph: pressure p (Pa, eq. 8), density from it by
+    ph's eq. 7, ghost velocity from ph's kernel sums sw, su, sv (the wall's own velocity where
+    ph has no neighbour)."""
+    wrho_out[k, ph] = tait_density(p - pb_t[ph], rho0_t[ph], b_t[ph], gamma_t[ph])
     if sw > 0.0:
-        p = sp / sw
-        wrho_out[k, ph] = tait_density(p - pb_t[ph], rho0_t[ph], b_t[ph], gamma_t[ph])
         wghost_out[k, ph, 0] = 2.0 * svel[k, 0] - su / sw
         wghost_out[k, ph, 1] = 2.0 * svel[k, 1] - sv / sw
     else:
-        p = pb_t[ph]
-        wrho_out[k, ph] = rho0_t[ph]
         wghost_out[k, ph, 0] = svel[k, 0]
         wghost_out[k, ph, 1] = svel[k, 1]
     wp_out[k, ph] = p
     wmass_out[k, ph] = wrho_out[k, ph] * svol[k]
     wpvol2_out[k, ph] = p * svol[k] * svol[k]
+
+
+WALL_PER_PHASE, WALL_SHARED = 1, 2  # wall_pass's two_phase: each phase's own wall pressure, or one shared
+
+
+@nb.njit(cache=True, inline="always")
+def _mean_pressure(sp, sw, pb):
+    """Eq. 8's pressure from its kernel sums, or P_b where no neighbour is in reach (Pa)."""
+    return sp / sw if sw > 0.0 else pb
 
 
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
@@ -446,8 +472,10 @@ def wall_pass(
     Per phase: with ``two_phase`` (None for one phase, pruned at compile time) the sums run
     over each phase's neighbours apart, so that a wall beside water and air carries a state
     for each, ``w*_out[k, phase]``: water sees water's extrapolated density and air air's
-    (air never takes water's density at a wall).  A phase with no neighbour of the wall
-    particle gets p = P_b, rho = rho0 (no particle of it is within reach to read them).
+    (air never takes water's density at a wall).  With two_phase = WALL_PER_PHASE each phase's
+    pressure is extrapolated from its own neighbours (a phase with none in reach gets p = P_b,
+    rho = rho0); with WALL_SHARED (FluidOptions.wall_pressure "shared") both take the one pressure of
+    Adami et al. (2012) over the neighbours of both phases and each its own density from it.
     ``srho_out``, ``sp_out`` and ``smass_out`` (what the output shows) take the state of the
     phase with the larger kernel sum."""
     inv_h = 1.0 / h
@@ -482,11 +510,16 @@ def wall_pass(
                 sp0 += pw
                 su0 += fvel[j, 0] * w
                 sv0 += fvel[j, 1] * w
-        _wall_state(k, 0, sw0, sp0, su0, sv0, svel, svol, rho0_t, b_t, gamma_t, pb_t, wrho_out, wp_out, wghost_out,
+        if two_phase is not None and two_phase == WALL_SHARED:
+            p0 = _mean_pressure(sp0 + sp1, sw0 + sw1, pb_t[0])
+        else:
+            p0 = _mean_pressure(sp0, sw0, pb_t[0])
+        _wall_state(k, 0, sw0, p0, su0, sv0, svel, svol, rho0_t, b_t, gamma_t, pb_t, wrho_out, wp_out, wghost_out,
                     wmass_out, wpvol2_out)
         shown = 0
         if two_phase is not None:
-            _wall_state(k, 1, sw1, sp1, su1, sv1, svel, svol, rho0_t, b_t, gamma_t, pb_t, wrho_out, wp_out,
+            p1 = p0 if two_phase == WALL_SHARED else _mean_pressure(sp1, sw1, pb_t[1])
+            _wall_state(k, 1, sw1, p1, su1, sv1, svel, svol, rho0_t, b_t, gamma_t, pb_t, wrho_out, wp_out,
                         wghost_out, wmass_out, wpvol2_out)
             if sw1 > sw0 or (sw0 == 0.0 and sphase[k] == 1):
                 shown = 1
@@ -499,7 +532,7 @@ def wall_pass(
 def momentum_pass(
     fpos, fvel, frho, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, wghost, wrho, wpvol2, wmass, fs, fsn,
-    h, cubic, gx, gz, c0_t, alpha, mu_t, wall_lam, period, acc_out,
+    h, cubic, gx, gz, c0_t, alpha, alpha_within, mu_t, wall_lam, period, acc_out,
 ):
     """Eq. 4 for fluid i over fluid and solid j:
 
@@ -511,7 +544,10 @@ def momentum_pass(
     Across phases the pressure term is Hu & Adams (2006)'s inter-particle-averaged form as
     written (each particle's own P V^2, so no density of the other phase enters); the artificial
     viscosity takes the pair's mean sound speed and density (eq. 5: c_ij and rho_ij averaged)
-    and the laminar term the sum mu_i + mu_j (Morris et al. 1997; for a pair of one phase 2 mu).
+    and the laminar term the pair's mu_t[phase_i, phase_j]: mu_i + mu_j (Morris et al. 1997; for
+    a pair of one phase 2 mu) or twice Hu & Adams (2006)'s harmonic mean 2 mu_i mu_j / (mu_i +
+    mu_j) (FluidOptions.mu_across_phases).  ``alpha_within`` not None: the artificial viscosity
+    acts within a phase only (FluidOptions.alpha_across_phases False).
     Solid neighbours enter with the wall state of particle i's phase (``w*[j, phase_i]``,
     wall_pass).
     Solid neighbours take part in the pressure term (Adami walls, eq. 8) and, only
@@ -520,7 +556,8 @@ def momentum_pass(
     artificial viscosity acts between fluid particles only: against a wall lattice it
     is a tangential drag of nu ~ alpha h c0 / 8 (hundreds of times water's) on a
     sliding particle, which slows a surge front and stops a run-up jet (issue 11).
-    ``alpha`` None: no artificial viscosity; ``mu_t`` None: no laminar viscosity.
+    ``alpha`` None: no artificial viscosity; ``mu_t`` (phases x phases, the pairs' viscosity
+    sums) None: no laminar viscosity.
     """
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
@@ -544,7 +581,7 @@ def momentum_pass(
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             px, pz = _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
-                                          fmass, fphase, c0_t, alpha, mu_t, h, eta2)
+                                          fmass, fphase, c0_t, alpha, alpha_within, mu_t, h, eta2)
             ax += px
             az += pz
         base = fsn[i, 2]
@@ -566,7 +603,8 @@ def momentum_pass(
 def fused_pass(
     fpos, fvel, frho, fvol, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, svol, wghost, wrho, wpvol2, wmass, fs, fsn,
-    h, cubic, gx, gz, c0_t, alpha, delta, rho_grad, hydro_t, mu_t, wall_lam, period, drho_out, acc_out,
+    h, cubic, gx, gz, c0_t, alpha, alpha_within, delta, rho_grad, hydro_t, mu_t, wall_lam, period, drho_out,
+    acc_out,
 ):
     """Eq. 3 and eq. 4 in one neighbour loop (the one-pass scheme, integrator.py): the
     continuity rate of continuity_pass and the acceleration of momentum_pass, term for
@@ -604,7 +642,7 @@ def fused_pass(
             div += dv
             diff += df
             px, pz = _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
-                                          fmass, fphase, c0_t, alpha, mu_t, h, eta2)
+                                          fmass, fphase, c0_t, alpha, alpha_within, mu_t, h, eta2)
             ax += px
             az += pz
         base = fsn[i, 2]

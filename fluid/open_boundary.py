@@ -464,19 +464,32 @@ def mode_table(boundaries: Sequence[OpenBoundary]) -> np.ndarray:
                     dtype=np.int8).reshape(len(boundaries), 2)
 
 
+@nb.njit(cache=True)
+def collect_buffers(kind, out):
+    """The indices of the particles of kind KIND_BUFFER, in order, into ``out`` (at least as long
+    as ``kind``); returns their count."""
+    n = 0
+    for i in range(kind.shape[0]):
+        if kind[i] == KIND_BUFFER:
+            out[n] = i
+            n += 1
+    return n
+
+
 @nb.njit(cache=True, parallel=True)
-def buffer_update_pass(fpos, fvel, frho, fvol, fmass, fkind, fowner, fphase, fstart, x0, z0, size, ncx, ncz, h,
-                       cubic, bpoint, bnormal, bmode, bvel, rho0_t, b_t, gamma_t, pb_t, fp_out, fpvol2_out):
-    """Every buffer particle n0 (kind KIND_BUFFER, of boundary b = owner) takes its density and
+def buffer_update_pass(bidx, fpos, fvel, frho, fvol, fmass, fkind, fowner, fphase, fstart, x0, z0, size, ncx, ncz,
+                       h, cubic, bpoint, bnormal, bmode, bvel, rho0_t, b_t, gamma_t, pb_t, fp_out, fpvol2_out):
+    """Every buffer particle n0 (the indices ``bidx``, from collect_buffers: the threads share
+    the buffers evenly, where a loop over all particles sorted by cell gave them all to the
+    thread holding the top rows; of boundary b = owner) takes its density and
     velocity from its mirror point m = x_n0 - 2 d n (d = (x_n0 - point_b) . n_b < 0), by eqs.
     9-10 over the fluid particles of its own phase near m (buffers excluded) and eq. 11 for the
     "extrapolate" modes (R_n0 = R_m for "zero_gradient"); a prescribed velocity is bvel[b]
     (m/s), a prescribed density the phase's rho0 (pressure P_b).  Then p (eq. 7 plus P_b), V = m/rho and p V^2.  A mirror point with no fluid in
     reach leaves the particle's values as they were.  In place; fluid particles untouched."""
     supp2 = 4.0 * h * h
-    for i in nb.prange(fpos.shape[0]):
-        if fkind[i] != KIND_BUFFER:
-            continue
+    for n in nb.prange(bidx.shape[0]):
+        i = bidx[n]
         b = fowner[i]
         nx = bnormal[b, 0]
         nz = bnormal[b, 1]

@@ -11,6 +11,8 @@ DELTA_FORMS = ("molteni", "antuono", "fourtakas")
 SCHEMES = ("two_pass", "one_pass")
 WALL_SHEARS = ("none", "laminar")
 PRECISIONS = ("double", "single")
+WALL_PRESSURES = ("per_phase", "shared")
+MU_ACROSS_PHASES = ("sum", "harmonic")
 
 
 @dataclass(frozen=True)
@@ -43,7 +45,19 @@ class FluidOptions:
     density integrated in float32 would lose the step's increment: 1e-4 m/s in 1 m/s is
     resolved, a density change of 1e-5 in 1000 kg/m^3 is not); every sum is still taken in
     float64.  It halves those arrays' memory (18 bytes a particle of 275); it is not faster (5-7 % slower in
-    the flowing window, README; why is not yet measured).
+    the flowing window, README; why is not yet measured).  wall_pressure (two phases):
+    "per_phase", each phase's wall state extrapolated from that phase's neighbours alone (eq. 8
+    per phase), or "shared", Adami et al. (2012)'s one wall pressure from the neighbours of both
+    phases (pressure is continuous across the interface), each phase's wall density from that
+    pressure by its own eq. 7 (the default: per phase, air got through the wave tank's beach
+    and, at dx = 0.02, its piston made a wave 1 point lower; README); the ghost velocities
+    stay per phase in both.
+    alpha_across_phases (two phases): whether the artificial viscosity also acts between a water
+    and an air particle (True: eq. 5 with the pair's mean c and rho) or within a phase only.
+    mu_across_phases (two phases): the laminar term's viscosity for a pair of two phases, "sum"
+    (mu_i + mu_j, Morris et al. 1997's form, water's own viscosity at the interface) or
+    "harmonic" (twice Hu & Adams 2006's 2 mu_i mu_j / (mu_i + mu_j), air's at the interface:
+    the shear stress is continuous across it).
     """
 
     dx: float
@@ -64,6 +78,9 @@ class FluidOptions:
     shifting: float | None = None
     shifting_surface: float | None = None
     precision: str = "double"
+    wall_pressure: str = "shared"
+    alpha_across_phases: bool = True
+    mu_across_phases: str = "sum"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dx) and self.dx > 0):
@@ -90,6 +107,12 @@ class FluidOptions:
                              f"full support in 2D; Lind et al. 2012 use 1.5), got {self.shifting_surface}")
         if self.precision not in PRECISIONS:
             raise ValueError(f"precision: must be one of {PRECISIONS}, got {self.precision!r}")
+        if self.wall_pressure not in WALL_PRESSURES:
+            raise ValueError(f"wall_pressure: must be one of {WALL_PRESSURES}, got {self.wall_pressure!r}")
+        if self.mu_across_phases not in MU_ACROSS_PHASES:
+            raise ValueError(f"mu_across_phases: must be one of {MU_ACROSS_PHASES}, got {self.mu_across_phases!r}")
+        if not isinstance(self.alpha_across_phases, bool):
+            raise ValueError(f"alpha_across_phases: must be true or false, got {self.alpha_across_phases!r}")
         if self.scheme not in SCHEMES:
             raise ValueError(f"scheme: must be one of {SCHEMES}, got {self.scheme!r}")
         if self.wall_shear == "artificial":

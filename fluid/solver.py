@@ -20,12 +20,15 @@ from .eos import phase_tables, pressure_from_density
 from .equations import (
     CANDIDATES_MAX,
     LIST_BLOCK,
+    WALL_PER_PHASE,
+    WALL_SHARED,
     build_neighbour_list,
     continuity_pass,
     density_gradient_pass,
     fused_pass,
     list_block_needs,
     momentum_pass,
+    pair_viscosities,
     reduce_group_forces,
     segment_offsets,
     shifting_pass,
@@ -36,8 +39,8 @@ from .equations import (
 from .integrator import (GUARD_DENSITY, GUARD_MESSAGES, GUARD_OK, GUARD_OUTSIDE, apply_shift, density_drift, keep_start,
                          kick_and_guard, kick_drift, pec_update)
 from .kernels import cubic_flag, kernel_w
-from .open_boundary import (OpenBoundary, boundary_table, buffer_update_pass, freeze_buffers, mode_table,
-                            update_particles)
+from .open_boundary import (OpenBoundary, boundary_table, buffer_update_pass, collect_buffers, freeze_buffers,
+                            mode_table, update_particles)
 from .options import FluidOptions
 from .particles import KIND_BUFFER, KIND_NAMES, ParticleSet
 from .state import FluidState, capture, restore
@@ -355,12 +358,18 @@ class FluidSolver:
             self._ob_table = boundary_table(self.open_boundaries)
             self._ob_modes = mode_table(self.open_boundaries)
             self._ob_vel = np.zeros((len(self.open_boundaries), 2))
+            # collect_buffers fills it at each rebuild; the capacity is reserved once, above
+            self._buffer_index = np.empty(fluid.capacity, dtype=np.int64)
+            self._n_buffer = 0
+            self._buffer_generation = -1
         self.next_ident = int(max(fluid.ident.max(initial=-1), solid.ident.max(initial=-1))) + 1
         self.lifecycle = {"created": 0, "deleted": 0, "converted": 0}
         self.rho0_t, self.b_t, self.gamma_t, self.c0_t, self.pb_t = phase_tables(options.phases)
         self.n_phases = len(options.phases)
-        self.two_phase = 1 if self.n_phases == 2 else None
-        self.mu_t = None if options.mu is None else np.array(options.mu, dtype=np.float64)
+        self.two_phase = None if self.n_phases == 1 else (  # wall_pass's: None for one phase (pruned)
+            WALL_SHARED if options.wall_pressure == "shared" else WALL_PER_PHASE)
+        self.mu_t = None if options.mu is None else pair_viscosities(options.mu, options.mu_across_phases)
+        self.alpha_within = None if self.n_phases == 1 or options.alpha_across_phases else 1
         self.cubic = cubic_flag(options.kernel)
         self.alpha = options.alpha
         self.delta = options.delta
@@ -506,7 +515,11 @@ class FluidSolver:
             if ob.velocity_mode == "prescribed":
                 self._ob_vel[b] = ob.velocity_at(t)
         f, g, tb = self.fluid, self.grid, self._ob_table
-        buffer_update_pass(f.pos, f.vel, f.rho, f.vol, f.mass, f.kind, f.owner, f.phase, self.nbh.fcells.start,
+        if self._buffer_generation != self.nbh.generation:  # kinds and order change only at a rebuild
+            self._n_buffer = collect_buffers(f.kind, self._buffer_index)
+            self._buffer_generation = self.nbh.generation
+        buffer_update_pass(self._buffer_index[:self._n_buffer], f.pos, f.vel, f.rho, f.vol, f.mass, f.kind, f.owner,
+                           f.phase, self.nbh.fcells.start,
                            g.x0, g.z0, g.size, g.ncx, g.ncz, self.opt.h, self.cubic, tb.point, tb.normal,
                            self._ob_modes, self._ob_vel, self.rho0_t, self.b_t, self.gamma_t, self.pb_t, f.p, f.pvol2)
 
@@ -538,7 +551,8 @@ class FluidSolver:
         momentum_pass(
             f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
             s.pos, s.vel, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index, nb_.fs.rows,
-            self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.mu_t, self.wall_lam, self.period,
+            self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.mu_t,
+            self.wall_lam, self.period,
             f.acc,
         )
 
@@ -554,7 +568,8 @@ class FluidSolver:
         fused_pass(
             f.pos, f.vel, f.rho, f.vol, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
             s.pos, s.vel, s.vol, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index,
-            nb_.fs.rows, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.delta, self.rho_grad, self.hydro_t, self.mu_t,
+            nb_.fs.rows, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.delta,
+            self.rho_grad, self.hydro_t, self.mu_t,
             self.wall_lam, self.period, f.drho, f.acc,
         )
         if self.open_boundaries:
@@ -700,6 +715,7 @@ class FluidSolver:
         """Return to a checkpoint of save_state: the next step reproduces, to the last bit,
         the step that followed the checkpoint."""
         restore(self, state)
+        self._buffer_generation = -1  # a generation of another process may repeat one of this one's
 
     @property
     def n_particles(self) -> int:

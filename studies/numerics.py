@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from fluid import FluidOptions
-from fluid.options import PRECISIONS
+from fluid.options import MU_ACROSS_PHASES, PRECISIONS, WALL_PRESSURES
 from fluid.kernels import SUPPORT_FACTOR
 
 from .params import ParameterError, ParameterWarning, require
@@ -70,6 +70,12 @@ class Numerics:
     skin: the Verlet lists' margin beyond the kernel support, a fraction of it (FluidOptions.skin);
     None: the engine's default, 0.1 (a wider skin rebuilds the lists less often and makes every pass
     longer: a fast flow gains, a slow one loses; benchmarks/flowing_window.py, README).
+    wall_pressure: with two phases, "per_phase" (each phase's wall pressure from its own neighbours)
+    or "shared" (the default: one wall pressure from both phases' neighbours, Adami et al. 2012;
+    FluidOptions).
+    alpha_across_phases: whether the artificial viscosity acts between water and air too (True) or
+    within a phase only; mu_across_phases: "sum" (mu_i + mu_j) or "harmonic" (twice Hu & Adams
+    2006's harmonic mean) for the laminar term of a water-air pair (FluidOptions).
     rho_band: the run guard's density band (low, high) as fractions of rho0 (FluidOptions.rho_band);
     None: the engine's default, 0.8-1.2.  A violent impact can pass it for a few steps: the dam
     break with no-slip walls at dt = 1e-4 s reaches 1.24 rho0 at its second impact and recovers
@@ -112,6 +118,9 @@ class Numerics:
     precision: str = "double"
     skin: float | None = None
     rho_band: tuple[float, float] | None = None
+    wall_pressure: str = "shared"
+    alpha_across_phases: bool = True
+    mu_across_phases: str = "sum"
 
     def __post_init__(self) -> None:
         if hasattr(self, "wall_layers"):  # a study that builds its walls: None is what h_factor needs
@@ -142,6 +151,14 @@ class Numerics:
             self.rho_band = (float(self.rho_band[0]), float(self.rho_band[1]))  # its range: FluidOptions
         require(self.precision in PRECISIONS, "precision",
                 f"must be one of {PRECISIONS} (single: float32 velocities, pressures and rates), got {self.precision!r}")
+        require(self.wall_pressure in WALL_PRESSURES, "wall_pressure",
+                f"must be one of {WALL_PRESSURES} (two phases: each phase's own wall pressure, or one shared by "
+                f"both as Adami et al. 2012), got {self.wall_pressure!r}")
+        require(isinstance(self.alpha_across_phases, bool), "alpha_across_phases",
+                f"must be true or false, got {self.alpha_across_phases!r}")
+        require(self.mu_across_phases in MU_ACROSS_PHASES, "mu_across_phases",
+                f"must be one of {MU_ACROSS_PHASES} (mu_i + mu_j, or twice their harmonic mean), got "
+                f"{self.mu_across_phases!r}")
         require(self.phases in (1, 2), "phases", f"must be 1 (water) or 2 (water and air), got {self.phases}")
         require(0 < self.rho_air <= RHO_WATER, "rho_air", f"must be in (0, {RHO_WATER:g}] kg/m^3: the light phase "
                 f"lies above the water (equal densities: a tracer phase, for the stability map), got {self.rho_air}")
@@ -295,5 +312,7 @@ class Numerics:
                             gravity=self.gravity, alpha=self.alpha, delta=self.delta, delta_form=self.delta_form,
                             wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting,
                             shifting_surface=self.shifting_surface, precision=self.precision,
+                            wall_pressure=self.wall_pressure, alpha_across_phases=self.alpha_across_phases,
+                            mu_across_phases=self.mu_across_phases,
                             **({} if self.skin is None else {"skin": self.skin}),
                             **({} if self.rho_band is None else {"rho_band": self.rho_band}))

@@ -12,7 +12,7 @@ from fluid.kernels import kernel_w  # numba functions, callable from Python too
 from fluid.eos import PhaseEOS
 from fluid.open_boundary import (
     DET_MIN_MIRROR, MIRROR_FIRST_ORDER, MODE_EXTRAPOLATE, MODE_PRESCRIBED, MODE_ZERO_GRADIENT, NO_BOUNDARY,
-    OpenBoundary, buffer_update_pass, mirror_interpolate, mirror_points, update_particles,
+    OpenBoundary, buffer_update_pass, collect_buffers, mirror_interpolate, mirror_points, update_particles,
 )
 from fluid.particles import KIND_BUFFER, KIND_FLUID
 
@@ -127,7 +127,10 @@ def _run_pass(pos, vel, rho, vol, mass, kind, owner, phase, h, cubic, bpoint, bn
     out = {k: a.copy() for k, a in inp.items()}
     rho0_t, b_t, gamma_t, pb_t = (np.array([getattr(e, k) for e in eos], dtype=np.float64)
                                   for k in ("rho0", "B", "gamma", "p_background"))
-    buffer_update_pass(out["pos"], out["vel"], out["rho"], out["vol"], out["mass"], out["kind"], out["owner"],
+    bidx = np.empty(n, np.int64)
+    count = collect_buffers(out["kind"], bidx)
+    assert np.array_equal(bidx[:count], np.nonzero(out["kind"] == KIND_BUFFER)[0])
+    buffer_update_pass(bidx[:count], out["pos"], out["vel"], out["rho"], out["vol"], out["mass"], out["kind"], out["owner"],
                        out["phase"], start, grid.x0, grid.z0, grid.size, grid.ncx, grid.ncz, h, cubic,
                        np.asarray(bpoint, np.float64).reshape(-1, 2), np.asarray(bnormal, np.float64).reshape(-1, 2),
                        np.asarray(bmode, np.int8).reshape(-1, 2), np.asarray(bvel, np.float64).reshape(-1, 2),

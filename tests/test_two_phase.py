@@ -23,13 +23,14 @@ RATIO = math.sqrt(1.4 * 1000.0 / (7.0 * RHO_AIR))  # c_air / c_water at equal B 
 C_AIR = C_WATER * RATIO
 
 
-def _options(p_background: float = 0.0, phases: int = 2) -> FluidOptions:
+def _options(p_background: float = 0.0, phases: int = 2, wall_pressure: str = "per_phase") -> FluidOptions:
     eos = (PhaseEOS(1000.0, C_WATER, 7.0, p_background), PhaseEOS(RHO_AIR, C_AIR, 1.4, p_background))
-    return FluidOptions(dx=DX, phases=eos[:phases], alpha=0.05, delta=0.1)
+    return FluidOptions(dx=DX, phases=eos[:phases], alpha=0.05, delta=0.1, wall_pressure=wall_pressure)
 
 
-def _box(water=(0.0, 0.0, BOX[0], DEPTH), p_background: float = 0.0, phases: int = 2):
-    return water_in_box(_options(p_background, phases), water, BOX, 3, phases == 2, DEPTH)
+def _box(water=(0.0, 0.0, BOX[0], DEPTH), p_background: float = 0.0, phases: int = 2,
+         wall_pressure: str = "per_phase"):
+    return water_in_box(_options(p_background, phases, wall_pressure), water, BOX, 3, phases == 2, DEPTH)
 
 
 def _reach(solver):
@@ -81,6 +82,95 @@ def test_wall_states_per_phase():
         s.step(dt)
         assert s.wall_rho[:, 1].max() < 1.5
     assert s.wall_rho[:, 0].max() > 1005.0
+
+
+def test_shared_wall_pressure():
+    """wall_pressure = "shared" (Adami et al. 2012): one wall pressure from the neighbours of
+    both phases, eq. 8 over all of them (checked here against the sum written out in numpy),
+    each phase's density from it by its own eq. 7, so air's wall density stays air's; the
+    ghost velocities stay per phase.  In a still box it is the per-phase state wherever one
+    phase alone is in reach."""
+    from fluid.kernels import cubic_flag, kernel_w
+
+    pb = 30.0
+    shared, own = _box(p_background=pb, wall_pressure="shared"), _box(p_background=pb)
+    nw, na = _reach(shared)
+    both = nw & na
+    f, w = shared.fluid, shared.solid
+    h = shared.opt.h
+    r = w.pos[:, None, :] - f.pos[None, :, :]
+    q = np.sqrt((r ** 2).sum(-1)) / h
+    kw = np.vectorize(lambda x: kernel_w(x, h, cubic_flag(shared.opt.kernel)))(q)
+    kw[q >= 2.0] = 0.0
+    reach = nw | na
+    p_mean = np.full(w.n, np.nan)
+    p_mean[reach] = (kw * (f.p[None, :] + f.rho[None, :] * (-G) * r[:, :, 1])).sum(1)[reach] / kw.sum(1)[reach]
+    assert both.sum() >= 4
+    for ph in (0, 1):
+        assert np.allclose(shared.wall_p[reach, ph], p_mean[reach], rtol=1e-9, atol=1e-9)
+        rho = density_from_pressure(shared.wall_p[reach, ph] - pb, shared.opt.phases[ph])
+        assert np.allclose(shared.wall_rho[reach, ph], rho, rtol=1e-12)
+    only = nw ^ na  # one phase in reach: the same state as per phase for that phase
+    for ph, mask in ((0, nw & only), (1, na & only)):
+        assert np.allclose(shared.wall_p[mask, ph], own.wall_p[mask, ph], rtol=1e-12)
+    assert np.abs(shared.wall_rho[both, 1] / RHO_AIR - 1.0).max() < 0.02  # air's, not water's
+    assert not np.allclose(shared.wall_p[both, 1], own.wall_p[both, 1])  # the interface's walls differ
+    dt = 0.25 * shared.opt.h / C_AIR
+    for _ in range(200):
+        shared.step(dt)
+    assert shared.wall_rho[:, 1].max() < 1.5 and np.isfinite(shared.fluid.vel).all()
+
+
+def _water_acc(options, air_velocity):
+    """Water particles' accelerations (eq. 4) in the still box of ``options`` with the air given
+    a uniform velocity (m/s), the walls' state taken first."""
+    s = water_in_box(options, (0.0, 0.0, BOX[0], DEPTH), BOX, 3, True, DEPTH)
+    air = s.fluid.phase == 1
+    s.fluid.vel[air] = air_velocity
+    s._walls()
+    s._momentum()
+    return s.fluid.acc[~air].copy()
+
+
+@pytest.mark.parametrize("mu", [None, (1e-3, 1.8e-5)])
+def test_viscosity_across_phases(mu):
+    """With alpha_across_phases False (and the laminar pair viscosity air's own, "harmonic") the
+    water's acceleration hardly depends on how the air moves: air falling at 1 m/s onto the
+    still water changes it only through the laminar term's air-sized viscosity; with the
+    defaults (eq. 5 across phases, mu_i + mu_j) it drags the water's top rows."""
+    from dataclasses import replace
+
+    base = replace(_options(), mu=mu)
+    for across, form in ((True, "sum"), (False, "harmonic")):
+        opt = replace(base, alpha_across_phases=across, mu_across_phases=form)
+        still = _water_acc(opt, (0.0, 0.0))
+        moving = _water_acc(opt, (0.0, -1.0))
+        change = np.abs(moving - still).max()
+        if across:
+            assert change > 1e-2, change  # m/s^2
+        elif mu is None:
+            assert change == 0.0
+        else:
+            assert 0.0 < change < 1e-4, change
+
+
+def test_pair_viscosities():
+    from fluid.equations import pair_viscosities
+
+    mu = (1e-3, 1.8e-5)
+    total = pair_viscosities(mu, "sum")
+    harmonic = pair_viscosities(mu, "harmonic")
+    assert np.allclose(np.diag(total), [2e-3, 3.6e-5]) and np.allclose(np.diag(harmonic), np.diag(total))
+    assert total[0, 1] == total[1, 0] == pytest.approx(1.018e-3)
+    assert harmonic[0, 1] == pytest.approx(4 * 1e-3 * 1.8e-5 / 1.018e-3)  # 7.07e-5: air's scale, not water's
+    assert np.array_equal(pair_viscosities((0.0, 0.0), "harmonic"), np.zeros((2, 2)))
+    with pytest.raises(ValueError, match="^mu_across_phases:"):
+        pair_viscosities(mu, "arithmetic")
+    with pytest.raises(ValueError, match="^mu_across_phases:"):
+        replace_options = FluidOptions(dx=DX, phases=_options().phases, mu_across_phases="mean")
+        del replace_options
+    with pytest.raises(ValueError, match="^wall_pressure:"):
+        FluidOptions(dx=DX, phases=_options().phases, wall_pressure="mixed")
 
 
 def test_one_phase_keeps_one_wall_state():
