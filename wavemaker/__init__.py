@@ -24,7 +24,7 @@ from .checks import (
     check_stokes2,
     wave_regime,
 )
-from .damping import bed_layer_decay_rate
+from .damping import bed_layer_decay_rate, standing_wave, standing_wave_decay_rate
 from .dispersion import GRAVITY, group_velocity, period_from_wavenumber, wavelength, wavenumber
 from .errors import WaveTheoryWarning
 from .gauge import GaugeRecord, arrival_time, theoretical_gauge, wave_for_piston
@@ -54,7 +54,8 @@ __all__ = [
     "free_second_harmonic_amplitude", "group_velocity", "harmonic_fit", "harmonic_fits_by_window", "height_from_stroke",
     "madsen_amplitude", "period_from_wavenumber", "piston_transfer", "quintic_ramp",
     "reflection_from_array", "reflection_from_harmonics", "reflection_from_spectrum", "resolvable",
-    "select_window", "separate_waves", "separate_waves_array", "stokes2_amplitude", "stroke_from_height",
+    "select_window", "separate_waves", "separate_waves_array", "standing_wave", "standing_wave_decay_rate",
+    "stokes2_amplitude", "stroke_from_height",
     "theoretical_gauge", "wave_for_piston",
     "wave_regime", "wavelength", "wavenumber",
 ]
