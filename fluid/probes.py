@@ -20,6 +20,7 @@ import numpy as np
 from .cells import cell_of_point
 from .equations import _row_range
 from .kernels import kernel_w
+from .particles import KIND_FLUID
 
 
 @nb.njit(cache=True)
@@ -305,6 +306,43 @@ class PhaseMaxSpeed:
 
     def sample(self, solver) -> tuple[float, ...]:
         return (float(max_speed_of_phase(solver.fluid.vel, solver.fluid.phase, self.phase)),)
+
+
+@nb.njit(cache=True)
+def energy_of_phase(fpos, fvel, fmass, fkind, fphase, phase, gx, gz):
+    """Kinetic sum m |u|^2 / 2 and potential -sum m (g . r) (J per metre of width) of the free
+    particles (not walls, not buffers) of ``phase``."""
+    kinetic = 0.0
+    potential = 0.0
+    for i in range(fvel.shape[0]):
+        if fphase[i] == phase and fkind[i] == KIND_FLUID:
+            kinetic += 0.5 * fmass[i] * (fvel[i, 0] * fvel[i, 0] + fvel[i, 1] * fvel[i, 1])
+            potential -= fmass[i] * (gx * fpos[i, 0] + gz * fpos[i, 1])
+    return kinetic, potential
+
+
+@dataclass
+class PhaseEnergy:
+    """Kinetic and potential energy (J/m: per metre of the 2D section's width) of one phase's
+    free particles (0 water, 1 air), potential measured from z = 0 (x = 0 with a tilted g).
+    The weakly-compressible elastic energy is left out: with c0 = 10 u_max it is of order
+    Ma^2 = 1 % of the kinetic."""
+
+    name: str
+    phase: int
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return (f"{self.name}_kinetic", f"{self.name}_potential")
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        return ("J/m", "J/m")
+
+    def sample(self, solver) -> tuple[float, ...]:
+        f = solver.fluid
+        kinetic, potential = energy_of_phase(f.pos, f.vel, f.mass, f.kind, f.phase, self.phase, solver.gx, solver.gz)
+        return (float(kinetic), float(potential))
 
 
 @dataclass

@@ -24,7 +24,7 @@ from scipy.optimize import curve_fit
 from coupling import RunResult, Scene, Schedule
 from coupling.output import read_series
 from fluid.particles import KIND_FLUID, PHASE_AIR, PHASE_WATER
-from fluid.probes import MaxSpeed, PhaseMaxSpeed, WaveGauge
+from fluid.probes import MaxSpeed, PhaseEnergy, PhaseMaxSpeed, WaveGauge
 from wavemaker import standing_wave, standing_wave_decay_rate
 
 from . import hydrostatic
@@ -95,9 +95,10 @@ def build(p: Params) -> Scene:
     z_hi = min(p.box_height, p.depth + 4 * p.amplitude)
     x1 = GAUGE_OFFSET * p.width
     probes = [WaveGauge("eta_left", x1, 0.5 * p.depth, z_hi, 0.1 * p.dx),
-              WaveGauge("eta_right", p.width - x1, 0.5 * p.depth, z_hi, 0.1 * p.dx), MaxSpeed()]
+              WaveGauge("eta_right", p.width - x1, 0.5 * p.depth, z_hi, 0.1 * p.dx), MaxSpeed(),
+              PhaseEnergy("water", PHASE_WATER)]
     if p.phases == 2:
-        probes.append(PhaseMaxSpeed("u_max_air", PHASE_AIR))
+        probes += [PhaseMaxSpeed("u_max_air", PHASE_AIR), PhaseEnergy("air", PHASE_AIR)]
     period = 2 * math.pi / omega
     params = asdict(p) | {"c0": opt.c_max, "k": k, "omega_theory": omega}
     return Scene("standing_wave", solver, p.t_end, p.step, params, probes, Schedule(interval=0.01),
@@ -114,6 +115,32 @@ def fit_mode(t: np.ndarray, signal: np.ndarray, amplitude: float, omega: float) 
     ok = np.isfinite(signal)
     popt, _ = curve_fit(_damped, t[ok], signal[ok], p0=(amplitude, 0.01, omega, 0.0, 0.0))
     return popt, float(np.sqrt(np.mean((signal[ok] - _damped(t[ok], *popt)) ** 2)))
+
+
+def energy_budget(t: np.ndarray, s: dict, period: float, air: bool) -> dict:
+    """The water's mode energy per period, twice its mean kinetic energy (J/m; a linear standing
+    wave shares its energy equally between kinetic and potential over a period, and the kinetic
+    needs no rest state: the potential's would be the settled, slightly compressed column's), its
+    decay rate from a straight line through ln E (1/s, halved: an amplitude's rate); with air, the
+    air's kinetic energy over the linear mode's in each period (the run starts from the linear
+    mode's air at the zero crossing, whose period mean is half that, decaying as the water's)."""
+    n_per = int(t[-1] // period)
+    if n_per < 2:
+        return {}
+    edges = np.arange(n_per + 1) * period
+    mids = 0.5 * (edges[:-1] + edges[1:])
+    rows = [(t >= a) & (t < b) for a, b in zip(edges[:-1], edges[1:])]
+    energy = np.array([2.0 * np.mean(s["water_kinetic"][r]) for r in rows])
+    slope, intercept = np.polyfit(mids, np.log(energy), 1)
+    out = {"water_energy_initial_J_per_m": float(s["water_kinetic"][0]),
+           "water_energy_per_period_J_per_m": [float(e) for e in energy],
+           "gamma_from_energy_per_s": float(-0.5 * slope)}
+    if air:
+        air_ke = np.array([np.mean(s["air_kinetic"][r]) for r in rows])
+        linear = 0.5 * s["air_kinetic"][0] * energy / s["water_kinetic"][0]
+        out |= {"air_kinetic_over_linear_per_period": [float(v) for v in air_ke / linear],
+                "air_kinetic_over_water_energy_last_period": float(air_ke[-1] / energy[-1])}
+    return out
 
 
 def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
@@ -136,6 +163,7 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
             "fit_rms_over_a": rms / p.amplitude}
     if gamma_ref > 0:
         out["gamma_over_theory"] = gamma / gamma_ref
+    out |= energy_budget(t, s, 2 * math.pi / omega, p.phases == 2)
     if p.phases == 2:
         # the linear mode's fastest air: |u_a| at the surface over the antinode, a omega coth(k d_a)
         u_ref = p.amplitude * omega / math.tanh(k * p.air_depth)

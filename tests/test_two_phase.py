@@ -8,7 +8,8 @@ import pytest
 
 from fluid import FluidOptions, PhaseEOS
 from fluid.eos import density_from_pressure
-from fluid.probes import PhaseMaxSpeed, PressureProbe, SurgeFront, WaveGauge
+from fluid.particles import KIND_FLUID
+from fluid.probes import PhaseEnergy, PhaseMaxSpeed, PressureProbe, SurgeFront, WaveGauge
 from studies import dam_break, hydrostatic
 from studies.params import ParameterError, resolve
 from studies.tank import water_in_box
@@ -208,6 +209,29 @@ def test_phase_max_speed_reads_one_phase():
     f.vel[air[5]] = (1.2, 0.5)
     assert PhaseMaxSpeed("w", 0).sample(s) == pytest.approx((0.5,), rel=1e-15)
     assert PhaseMaxSpeed("a", 1).sample(s) == pytest.approx((1.3,), rel=1e-15)
+
+
+def test_phase_energy_sums_one_phase_free_particles():
+    """Two particles moving, everything else still: the water's kinetic energy is m |u|^2 / 2 of
+    the moving water particle alone (walls moving are left out), its potential sum m g z over the
+    water's free particles; the air's likewise."""
+    s = _box()
+    f = s.fluid
+    f.vel[:] = 0.0
+    free = f.kind == KIND_FLUID
+    water = np.nonzero(free & (f.phase == 0))[0]
+    air = np.nonzero(free & (f.phase == 1))[0]
+    f.vel[water[3]] = (0.3, -0.4)
+    f.vel[air[5]] = (1.2, 0.5)
+    f.vel[~free] = (5.0, 5.0)  # walls: not counted
+    kin_w, pot_w = PhaseEnergy("w", 0).sample(s)
+    kin_a, pot_a = PhaseEnergy("a", 1).sample(s)
+    assert kin_w == pytest.approx(0.5 * f.mass[water[3]] * 0.25, rel=1e-14)
+    assert kin_a == pytest.approx(0.5 * f.mass[air[5]] * 1.69, rel=1e-14)
+    assert pot_w == pytest.approx(G * np.sum(f.mass[water] * f.pos[water, 1]), rel=1e-12)
+    assert pot_a == pytest.approx(G * np.sum(f.mass[air] * f.pos[air, 1]), rel=1e-12)
+    # the water column's potential is rho g d^2 / 2 per metre of depth, per metre of width BOX[0]
+    assert pot_w == pytest.approx(1000.0 * G * DEPTH ** 2 / 2 * BOX[0], rel=0.02)
 
 
 def test_pressure_probe_reports_gauge_pressure():
