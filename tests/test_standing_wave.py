@@ -8,9 +8,11 @@ Two phases at the same dt damp it about twice as fast as one (the fourteenth ses
 benchmarks/results/two_phase.md): kept as a strict expected failure until the cause is fixed."""
 import math
 
+import numpy as np
 import pytest
 
 from studies.runner import run_study
+from studies.standing_wave import energy_budget
 from wavemaker import bed_layer_decay_rate, group_velocity, standing_wave, standing_wave_decay_rate
 
 RUN = {"dx": 0.025, "amplitude": 0.015, "t_end": 4.1, "dt_mode": "fixed", "dt": 8.338e-5}
@@ -29,6 +31,27 @@ def test_long_basin_decays_as_the_progressive_waves_bed_layer():
     period = 2 * math.pi / omega
     bed = bed_layer_decay_rate(period, 0.275, nu) * group_velocity(period, 0.275)
     assert standing_wave_decay_rate(1.0, 0.275, nu) > 1.2 * bed
+
+
+def test_energy_budget_recovers_a_known_decay():
+    """A linear standing wave started at its zero crossing has kinetic energy E(t) / 2 (1 + cos 2
+    omega t), E = E0 exp(-2 gamma t), and an air moving with it a fixed share of that: the budget
+    returns gamma, the energy per period (twice the mean kinetic energy; E at the period's middle)
+    and the air's kinetic energy over the linear share, 1; under two periods, nothing."""
+    gamma, omega, e0 = 0.02, 4.64, 2.2
+    period = 2 * math.pi / omega
+    t = np.arange(0.0, 6.01 * period, 0.001)
+    energy = e0 * np.exp(-2 * gamma * t)
+    kinetic = 0.5 * energy * (1 + np.cos(2 * omega * t))
+    s = {"water_kinetic": kinetic, "air_kinetic": 3e-3 * kinetic}
+    out = energy_budget(t, s, period, air=True)
+    # a period's mean of exp(-2 gamma t) cos(2 omega t) is of relative size gamma / omega, not 0
+    assert out["gamma_from_energy_per_s"] == pytest.approx(gamma, rel=5e-3)
+    mids = (np.arange(6) + 0.5) * period
+    assert np.allclose(out["water_energy_per_period_J_per_m"], e0 * np.exp(-2 * gamma * mids), rtol=2e-3)
+    assert np.allclose(out["air_kinetic_over_linear_per_period"], 1.0, rtol=2e-3)
+    assert out["air_kinetic_over_water_energy_last_period"] == pytest.approx(1.5e-3, rel=2e-3)
+    assert energy_budget(t[t < 1.5 * period], s, period, air=True) == {}
 
 
 @pytest.fixture(scope="module")
