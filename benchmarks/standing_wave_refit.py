@@ -19,7 +19,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from coupling.output import read_series  # noqa: E402
-from studies.standing_wave import GAUGE_OFFSET, energy_budget, fit_mode  # noqa: E402
+from studies.standing_wave import energy_budget, fit_mode, mode_signal  # noqa: E402
 from wavemaker import standing_wave  # noqa: E402
 
 
@@ -31,8 +31,7 @@ def refit(folder: Path, t_end: float) -> dict:
     cut = {name: values[keep] for name, values in s.items()}
     t = cut["time"]
     k, omega = standing_wave(par["width"], par["depth"], par["g"])
-    signal = 0.5 * (cut["eta_left"] - cut["eta_right"]) / math.cos(k * GAUGE_OFFSET * par["width"])
-    popt, _ = fit_mode(t, signal, par["amplitude"], omega)
+    popt, _ = fit_mode(t, mode_signal(cut, par["width"], k), par["amplitude"], omega)
     budget = energy_budget(t, cut, 2 * math.pi / omega, par["phases"] == 2)
     return {"dx": par["dx"], "phases": par["phases"], "t_last": float(t[-1]), "gamma_per_s": float(popt[1]),
             "gamma_from_energy_per_s": budget.get("gamma_from_energy_per_s", math.nan),

@@ -109,6 +109,13 @@ def _damped(t, amp, gamma, omega, phi, c):
     return amp * np.exp(-gamma * t) * np.sin(omega * t + phi) + c
 
 
+def mode_signal(s: dict, width: float, k: float) -> np.ndarray:
+    """The first mode's elevation (m) from the two gauges' records ``s`` (eta_left, eta_right,
+    GAUGE_OFFSET L from each wall): (eta(x1) - eta(x2)) / (2 cos k x1), the symmetric second
+    mode and the still level cancelling."""
+    return 0.5 * (s["eta_left"] - s["eta_right"]) / math.cos(k * GAUGE_OFFSET * width)
+
+
 def fit_mode(t: np.ndarray, signal: np.ndarray, amplitude: float, omega: float) -> tuple[np.ndarray, float]:
     """Least-squares A exp(-gamma t) sin(omega t + phi) + c to the mode's signal (m): the
     parameters (A, gamma, omega, phi, c) and the rms residual (m)."""
@@ -131,7 +138,7 @@ def energy_budget(t: np.ndarray, s: dict, period: float, air: bool) -> dict:
     mids = 0.5 * (edges[:-1] + edges[1:])
     rows = [(t >= a) & (t < b) for a, b in zip(edges[:-1], edges[1:])]
     energy = np.array([2.0 * np.mean(s["water_kinetic"][r]) for r in rows])
-    slope, intercept = np.polyfit(mids, np.log(energy), 1)
+    slope = np.polyfit(mids, np.log(energy), 1)[0]
     out = {"water_energy_initial_J_per_m": float(s["water_kinetic"][0]),
            "water_energy_per_period_J_per_m": [float(e) for e in energy],
            "gamma_from_energy_per_s": float(-0.5 * slope)}
@@ -147,8 +154,7 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
     s = read_series(folder)
     t = s["time"]
     k, omega = standing_wave(p.width, p.depth, p.g)
-    x1 = GAUGE_OFFSET * p.width
-    signal = 0.5 * ((s["eta_left"] - p.depth) - (s["eta_right"] - p.depth)) / math.cos(k * x1)
+    signal = mode_signal(s, p.width, k)
     mu = p.mu if p.mu else 0.0
     gamma_ref = standing_wave_decay_rate(p.width, p.depth, mu / 1000.0, p.g) if mu > 0 else 0.0
     out: dict = {"omega_theory": omega, "gamma_theory_per_s": gamma_ref,
