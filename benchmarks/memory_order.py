@@ -45,7 +45,8 @@ for name, perm in orders.items():
     fs = nb_.fs.index.copy(); fsn = nb_.fs.rows[perm].copy()
     A = (f.pos[perm].copy(), f.vel[perm].copy(), f.rho[perm].copy(), f.pvol2[perm].copy(), f.mass[perm].copy(),
          f.phase[perm].copy(), ff, ffn, so.pos, so.vel, s.wall_ghost, s.wall_rho, s.wall_pvol2, s.wall_mass, fs, fsn,
-         s.opt.h, s.cubic, s.gx, s.gz, s.c0_t, s.alpha, s.alpha_within, s.mu_t, s.wall_lam, s.period, np.zeros((n, 2)))
+         s.opt.h, s.cubic, s.gx, s.gz, s.c0_t, s.alpha, s.alpha_within, None, s.mu_t, s.wall_lam, s.period,
+         np.zeros((n, 2)))
     momentum_pass(*A)
     acc = A[-1][inv]
     t = []

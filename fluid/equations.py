@@ -280,6 +280,85 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             grad_out[i, 1] = 0.0
 
 
+VGRAD_DET_MIN = 0.1  # det A below which the velocity gradient is left out (a splash, a lone particle)
+
+
+@nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
+def velocity_gradient_pass(fpos, fvel, fvol, fphase, ff, ffn, h, cubic, period, grad_out):
+    """Renormalised velocity gradient of each fluid particle over the fluid of its phase,
+    <grad u>^L_i = sum (u_j - u_i) (x) L_i grad_i W_ij V_j (1/s; grad_out[i] = du/dx, du/dz,
+    dw/dx, dw/dz), L_i as in density_gradient_pass but from the fluid alone: a wall or a free
+    surface truncates the support and the renormalisation keeps the gradient first-order
+    consistent there (det A is about 1/4 on a half support); where det A < VGRAD_DET_MIN the
+    gradient is zero.  It feeds the reconstruction of the artificial viscosity
+    (_reconstructed_approach)."""
+    inv_h = 1.0 / h
+    for i in nb.prange(fpos.shape[0]):
+        xi = fpos[i, 0]
+        zi = fpos[i, 1]
+        ui = fvel[i, 0]
+        wi = fvel[i, 1]
+        gux = 0.0
+        guz = 0.0
+        gwx = 0.0
+        gwz = 0.0
+        a11 = 0.0
+        a12 = 0.0
+        a21 = 0.0
+        a22 = 0.0
+        base = ffn[i, 2]
+        for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
+            j = base + ff[n]
+            same = fphase[j] == fphase[i]
+            dx = _wrap(xi - fpos[j, 0], period)
+            dz = zi - fpos[j, 1]
+            r2 = dx * dx + dz * dz
+            fv = kernel_f(np.sqrt(r2) * inv_h, h, cubic) * fvol[j] * same
+            wx = fv * dx
+            wz = fv * dz
+            du = fvel[j, 0] - ui
+            dw = fvel[j, 1] - wi
+            gux += du * wx
+            guz += du * wz
+            gwx += dw * wx
+            gwz += dw * wz
+            a11 -= dx * wx
+            a12 -= dx * wz
+            a21 -= dz * wx
+            a22 -= dz * wz
+        det = a11 * a22 - a12 * a21
+        if det > VGRAD_DET_MIN:
+            inv = 1.0 / det
+            grad_out[i, 0] = (a22 * gux - a21 * guz) * inv
+            grad_out[i, 1] = (-a12 * gux + a11 * guz) * inv
+            grad_out[i, 2] = (a22 * gwx - a21 * gwz) * inv
+            grad_out[i, 3] = (-a12 * gwx + a11 * gwz) * inv
+        else:
+            grad_out[i, 0] = 0.0
+            grad_out[i, 1] = 0.0
+            grad_out[i, 2] = 0.0
+            grad_out[i, 3] = 0.0
+
+
+@nb.njit(cache=True, inline="always")
+def _reconstructed_approach(i, j, dx, dz, uij, wij, vgrad):
+    """u_ij . r_ij with both particles' velocities reconstructed to the pair's midpoint by their
+    gradients, limited (m^2/s): u_ij . r_ij - 2 s_i s_j / (s_i + s_j) where s = r_ij . grad u .
+    r_ij has the same sign at i and j, else u_ij . r_ij unchanged.  The midpoint reconstruction of
+    Frontiere, Raskin & Owen (2017, J. Comput. Phys. 332, 160, their CRKSPH viscosity) and
+    Rosswog (2015, MNRAS 448, 3628) with the van Leer (1974) limiter 4 R / (1 + R)^2, R = s_i /
+    s_j, written in s_i and s_j: a linear velocity field's jump vanishes, so the viscosity
+    leaves a smooth flow (a wave's orbital strain) and acts on what varies from particle to
+    particle (noise, a shock)."""
+    si = dx * (vgrad[i, 0] * dx + vgrad[i, 1] * dz) + dz * (vgrad[i, 2] * dx + vgrad[i, 3] * dz)
+    sj = dx * (vgrad[j, 0] * dx + vgrad[j, 1] * dz) + dz * (vgrad[j, 2] * dx + vgrad[j, 3] * dz)
+    prod = si * sj
+    ur = uij * dx + wij * dz
+    if prod > 0.0:
+        ur -= 2.0 * prod / (si + sj)
+    return ur
+
+
 @nb.njit(cache=True, inline="always")
 def _hydrostatic_slopes(rho, eos):
     """rho'(p) and rho''(p) / 2 of eq. 7 at density rho, eos = (rho0, B, gamma): with
@@ -327,8 +406,8 @@ def pair_viscosities(mu, form: str = "sum") -> np.ndarray:
 
 
 @nb.njit(cache=True, inline="always")
-def _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2, fmass, fphase,
-                         c0_t, alpha, alpha_within, mu_t, h, eta2):
+def _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2, fmass, fphase,
+                         c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2):
     """Fluid neighbour j's share of eq. 4's sums for particle i (pressure, artificial and
     laminar viscosity; see momentum_pass), shared by momentum_pass and fused_pass."""
     s = -(pvi + fpvol2[j]) * inv_mi
@@ -337,7 +416,10 @@ def _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, f
     if alpha is not None:
         # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
         # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
-        ur = min(uij * dx + wij * dz, 0.0)
+        if vgrad is not None:  # FluidOptions.alpha_reconstruction (pruned where off)
+            ur = min(_reconstructed_approach(i, j, dx, dz, uij, wij, vgrad), 0.0)
+        else:
+            ur = min(uij * dx + wij * dz, 0.0)
         art = fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
         if alpha_within is not None:  # within a phase only (pruned unless two phases ask for it)
             art *= fphase[j] == phi
@@ -532,7 +614,7 @@ def wall_pass(
 def momentum_pass(
     fpos, fvel, frho, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, wghost, wrho, wpvol2, wmass, fs, fsn,
-    h, cubic, gx, gz, c0_t, alpha, alpha_within, mu_t, wall_lam, period, acc_out,
+    h, cubic, gx, gz, c0_t, alpha, alpha_within, vgrad, mu_t, wall_lam, period, acc_out,
 ):
     """Eq. 4 for fluid i over fluid and solid j:
 
@@ -547,7 +629,9 @@ def momentum_pass(
     and the laminar term the pair's mu_t[phase_i, phase_j]: mu_i + mu_j (Morris et al. 1997; for
     a pair of one phase 2 mu) or twice Hu & Adams (2006)'s harmonic mean 2 mu_i mu_j / (mu_i +
     mu_j) (FluidOptions.mu_across_phases).  ``alpha_within`` not None: the artificial viscosity
-    acts within a phase only (FluidOptions.alpha_across_phases False).
+    acts within a phase only (FluidOptions.alpha_across_phases False); ``vgrad`` not None (the
+    velocity gradients of velocity_gradient_pass): u_ij . r_ij in eq. 6 is taken between the
+    velocities reconstructed to the pair's midpoint (_reconstructed_approach).
     Solid neighbours enter with the wall state of particle i's phase (``w*[j, phase_i]``,
     wall_pass).
     Solid neighbours take part in the pressure term (Adami walls, eq. 8) and, only
@@ -580,8 +664,8 @@ def momentum_pass(
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
-            px, pz = _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
-                                          fmass, fphase, c0_t, alpha, alpha_within, mu_t, h, eta2)
+            px, pz = _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
+                                          fmass, fphase, c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2)
             ax += px
             az += pz
         base = fsn[i, 2]
@@ -603,7 +687,7 @@ def momentum_pass(
 def fused_pass(
     fpos, fvel, frho, fvol, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, svol, wghost, wrho, wpvol2, wmass, fs, fsn,
-    h, cubic, gx, gz, c0_t, alpha, alpha_within, delta, rho_grad, hydro_t, mu_t, wall_lam, period, drho_out,
+    h, cubic, gx, gz, c0_t, alpha, alpha_within, vgrad, delta, rho_grad, hydro_t, mu_t, wall_lam, period, drho_out,
     acc_out,
 ):
     """Eq. 3 and eq. 4 in one neighbour loop (the one-pass scheme, integrator.py): the
@@ -641,8 +725,8 @@ def fused_pass(
                                             rho_grad, hydro_t, ha, hb, gx, gz, eta2)
             div += dv
             diff += df
-            px, pz = _momentum_fluid_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
-                                          fmass, fphase, c0_t, alpha, alpha_within, mu_t, h, eta2)
+            px, pz = _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
+                                          fmass, fphase, c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2)
             ax += px
             az += pz
         base = fsn[i, 2]

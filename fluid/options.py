@@ -58,6 +58,11 @@ class FluidOptions:
     (mu_i + mu_j, Morris et al. 1997's form, water's own viscosity at the interface) or
     "harmonic" (twice Hu & Adams 2006's 2 mu_i mu_j / (mu_i + mu_j), air's at the interface:
     the shear stress is continuous across it).
+    alpha_reconstruction: the artificial viscosity's u_ij . r_ij taken between the two
+    particles' velocities reconstructed to the pair's midpoint by their renormalised velocity
+    gradients, van Leer limited (Frontiere, Raskin & Owen 2017; equations._reconstructed_approach):
+    a smooth flow's strain then takes no artificial viscosity, particle noise still does.  It
+    costs a velocity-gradient pass.
     """
 
     dx: float
@@ -81,6 +86,7 @@ class FluidOptions:
     wall_pressure: str = "shared"
     alpha_across_phases: bool = True
     mu_across_phases: str = "sum"
+    alpha_reconstruction: bool = False
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dx) and self.dx > 0):
@@ -113,6 +119,11 @@ class FluidOptions:
             raise ValueError(f"mu_across_phases: must be one of {MU_ACROSS_PHASES}, got {self.mu_across_phases!r}")
         if not isinstance(self.alpha_across_phases, bool):
             raise ValueError(f"alpha_across_phases: must be true or false, got {self.alpha_across_phases!r}")
+        if not isinstance(self.alpha_reconstruction, bool):
+            raise ValueError(f"alpha_reconstruction: must be true or false, got {self.alpha_reconstruction!r}")
+        if self.alpha_reconstruction and self.alpha is None:
+            raise ValueError("alpha_reconstruction: reconstructs the artificial viscosity's velocities, but alpha is "
+                             "None (no artificial viscosity)")
         if self.scheme not in SCHEMES:
             raise ValueError(f"scheme: must be one of {SCHEMES}, got {self.scheme!r}")
         if self.wall_shear == "artificial":

@@ -33,6 +33,7 @@ from .equations import (
     segment_offsets,
     shifting_pass,
     solid_force_pass,
+    velocity_gradient_pass,
     wall_pass,
     wrap_positions,
 )
@@ -437,6 +438,8 @@ class FluidSolver:
         self.hydro_t = np.stack([self.rho0_t, self.b_t, self.gamma_t], axis=1) if fourtakas else None
         self._rho_grad = np.zeros((fluid.capacity, 2), dtype=work) if antuono else None
         self.rho_grad = None if self._rho_grad is None else self._rho_grad[: fluid.n]
+        self._vgrad = np.zeros((fluid.capacity, 4), dtype=work) if options.alpha_reconstruction else None
+        self.vgrad = None if self._vgrad is None else self._vgrad[: fluid.n]
         self._shift = np.zeros((fluid.capacity, 2), dtype=work) if options.shifting is not None else None
         self.shift = None if self._shift is None else self._shift[: fluid.n]
         self.w_dx = kernel_w(1.0 / options.h_factor, options.h, self.cubic)  # W(dx) of the shifting's tensile term
@@ -489,6 +492,8 @@ class FluidSolver:
         self.nbh.resize_fluid(n)
         if self._rho_grad is not None:
             self.rho_grad = self._rho_grad[:n]
+        if self._vgrad is not None:
+            self.vgrad = self._vgrad[:n]
         if self._shift is not None:
             self.shift = self._shift[:n]
 
@@ -546,12 +551,20 @@ class FluidSolver:
             self.wall_pvol2,
         )
 
+    def _velocity_gradient(self) -> None:
+        """The velocity gradients the reconstructed artificial viscosity needs (where asked)."""
+        if self.vgrad is not None:
+            f, nb_ = self.fluid, self.nbh
+            velocity_gradient_pass(f.pos, f.vel, f.vol, f.phase, nb_.ff.index, nb_.ff.rows, self.opt.h, self.cubic,
+                                   self.period, self.vgrad)
+
     def _momentum(self) -> None:
         f, s, nb_ = self.fluid, self.solid, self.nbh
+        self._velocity_gradient()
         momentum_pass(
             f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
             s.pos, s.vel, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index, nb_.fs.rows,
-            self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.mu_t,
+            self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.vgrad, self.mu_t,
             self.wall_lam, self.period,
             f.acc,
         )
@@ -565,10 +578,11 @@ class FluidSolver:
             density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
                                   s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.rows, h, cubic, self.period,
                                   self.rho_grad)
+        self._velocity_gradient()
         fused_pass(
             f.pos, f.vel, f.rho, f.vol, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
             s.pos, s.vel, s.vol, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index,
-            nb_.fs.rows, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.delta,
+            nb_.fs.rows, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.vgrad, self.delta,
             self.rho_grad, self.hydro_t, self.mu_t,
             self.wall_lam, self.period, f.drho, f.acc,
         )

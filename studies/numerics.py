@@ -76,6 +76,8 @@ class Numerics:
     alpha_across_phases: whether the artificial viscosity acts between water and air too (True) or
     within a phase only; mu_across_phases: "sum" (mu_i + mu_j) or "harmonic" (twice Hu & Adams
     2006's harmonic mean) for the laminar term of a water-air pair (FluidOptions).
+    alpha_reconstruction: the artificial viscosity between velocities reconstructed to each pair's
+    midpoint, so that it leaves a smooth flow alone (FluidOptions; README, "Wave damping").
     rho_band: the run guard's density band (low, high) as fractions of rho0 (FluidOptions.rho_band);
     None: the engine's default, 0.8-1.2.  A violent impact can pass it for a few steps: the dam
     break with no-slip walls at dt = 1e-4 s reaches 1.24 rho0 at its second impact and recovers
@@ -121,6 +123,7 @@ class Numerics:
     wall_pressure: str = "shared"
     alpha_across_phases: bool = True
     mu_across_phases: str = "sum"
+    alpha_reconstruction: bool = False
 
     def __post_init__(self) -> None:
         if hasattr(self, "wall_layers"):  # a study that builds its walls: None is what h_factor needs
@@ -156,6 +159,10 @@ class Numerics:
                 f"both as Adami et al. 2012), got {self.wall_pressure!r}")
         require(isinstance(self.alpha_across_phases, bool), "alpha_across_phases",
                 f"must be true or false, got {self.alpha_across_phases!r}")
+        require(isinstance(self.alpha_reconstruction, bool), "alpha_reconstruction",
+                f"must be true or false, got {self.alpha_reconstruction!r}")
+        require(not self.alpha_reconstruction or self.alpha is not None, "alpha_reconstruction",
+                "reconstructs the artificial viscosity's velocities, but alpha is None (no artificial viscosity)")
         require(self.mu_across_phases in MU_ACROSS_PHASES, "mu_across_phases",
                 f"must be one of {MU_ACROSS_PHASES} (mu_i + mu_j, or twice their harmonic mean), got "
                 f"{self.mu_across_phases!r}")
@@ -313,6 +320,6 @@ class Numerics:
                             wall_shear=self.wall_shear, mu=mu, scheme=self.scheme, shifting=self.shifting,
                             shifting_surface=self.shifting_surface, precision=self.precision,
                             wall_pressure=self.wall_pressure, alpha_across_phases=self.alpha_across_phases,
-                            mu_across_phases=self.mu_across_phases,
+                            mu_across_phases=self.mu_across_phases, alpha_reconstruction=self.alpha_reconstruction,
                             **({} if self.skin is None else {"skin": self.skin}),
                             **({} if self.rho_band is None else {"rho_band": self.rho_band}))
