@@ -345,9 +345,9 @@ def _reconstructed_approach(i, j, dx, dz, uij, wij, vgrad):
     """u_ij . r_ij with both particles' velocities reconstructed to the pair's midpoint by their
     gradients, limited (m^2/s): u_ij . r_ij - 2 s_i s_j / (s_i + s_j) where s = r_ij . grad u .
     r_ij has the same sign at i and j, else u_ij . r_ij unchanged.  The midpoint reconstruction of
-    Frontiere, Raskin & Owen (2017, J. Comput. Phys. 332, 160, their CRKSPH viscosity) and
-    Rosswog (2015, MNRAS 448, 3628) with the van Leer (1974) limiter 4 R / (1 + R)^2, R = s_i /
-    s_j, written in s_i and s_j: a linear velocity field's jump vanishes, so the viscosity
+    the artificial viscosity of Frontiere, Raskin & Owen (2017, J. Comput. Phys. 332, 160, CRKSPH)
+    with their limiter phi = max(0, min(1, 4 R / (1 + R)^2)), R = s_i / s_j, written in s_i and
+    s_j (1/2 phi (s_i + s_j) = 2 s_i s_j / (s_i + s_j)): a linear velocity field's jump vanishes, so the viscosity
     leaves a smooth flow (a wave's orbital strain) and acts on what varies from particle to
     particle (noise, a shock)."""
     si = dx * (vgrad[i, 0] * dx + vgrad[i, 1] * dz) + dz * (vgrad[i, 2] * dx + vgrad[i, 3] * dz)

@@ -60,7 +60,7 @@ class FluidOptions:
     the shear stress is continuous across it).
     alpha_reconstruction: the artificial viscosity's u_ij . r_ij taken between the two
     particles' velocities reconstructed to the pair's midpoint by their renormalised velocity
-    gradients, van Leer limited (Frontiere, Raskin & Owen 2017; equations._reconstructed_approach):
+    gradients, limited as Frontiere, Raskin & Owen (2017) (equations._reconstructed_approach):
     a smooth flow's strain then takes no artificial viscosity, particle noise still does.  It
     costs a velocity-gradient pass.
     """
