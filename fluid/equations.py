@@ -222,6 +222,13 @@ def _gradient_terms(dx, dz, fv, d):
     return d * wx, d * wz, dx * wx, dx * wz, dz * wx, dz * wz
 
 
+@nb.njit(cache=True, inline="always")
+def _renormalised(a11, a12, a21, a22, det, gx, gz):
+    """(A^T)^-1 g for the renormalisation matrix A = sum r_ji (x) grad_i W_ij V_j (det its
+    determinant) and g = sum (f_j - f_i) grad_i W_ij V_j: the renormalised gradient of f."""
+    return (a22 * gx - a21 * gz) / det, (-a12 * gx + a11 * gz) / det
+
+
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, fs, fsn, h, cubic, period, grad_out):
     """Renormalised density gradient <grad rho>^L_i = sum (rho_j - rho_i) L_i grad_i W_ij V_j,
@@ -271,8 +278,7 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
         det = a11 * a22 - a12 * a21
         if det > DET_MIN:
             # A_ab = sum r_ji^a gradW^b V_j; the sum above is A^T grad rho
-            grad_out[i, 0] = (a22 * gx - a21 * gz) / det
-            grad_out[i, 1] = (-a12 * gx + a11 * gz) / det
+            grad_out[i, 0], grad_out[i, 1] = _renormalised(a11, a12, a21, a22, det, gx, gz)
         else:
             # a truncated neighbourhood (free surface, splash): A is far from I and its inverse
             # amplifies noise, so no correction (the pair term falls back to Molteni-Colagrossi)
@@ -328,11 +334,8 @@ def velocity_gradient_pass(fpos, fvel, fvol, fphase, ff, ffn, h, cubic, period, 
             a22 -= dz * wz
         det = a11 * a22 - a12 * a21
         if det > VGRAD_DET_MIN:
-            inv = 1.0 / det
-            grad_out[i, 0] = (a22 * gux - a21 * guz) * inv
-            grad_out[i, 1] = (-a12 * gux + a11 * guz) * inv
-            grad_out[i, 2] = (a22 * gwx - a21 * gwz) * inv
-            grad_out[i, 3] = (-a12 * gwx + a11 * gwz) * inv
+            grad_out[i, 0], grad_out[i, 1] = _renormalised(a11, a12, a21, a22, det, gux, guz)
+            grad_out[i, 2], grad_out[i, 3] = _renormalised(a11, a12, a21, a22, det, gwx, gwz)
         else:
             grad_out[i, 0] = 0.0
             grad_out[i, 1] = 0.0
