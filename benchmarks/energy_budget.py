@@ -42,6 +42,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from fluid.equations import continuity_pass, momentum_pass, velocity_gradient_pass  # noqa: E402
+from fluid.probes import energy_of_phase  # noqa: E402
 
 TERMS = ("artificial viscosity", "laminar viscosity", "walls", "fluid pressure", "density diffusion")
 SMOOTH = "Monaghan's viscosity on the smooth flow"  # not a term of the sum: see Budget.smooth_part
@@ -64,29 +65,27 @@ class Budget:
         """Per particle, Monaghan's artificial viscosity's power less the reconstructed one's at the
         same state (W/m): what the viscosity takes from the flow's resolved, linear part (the rest
         is particle-scale motion; FluidOptions.alpha_reconstruction, tests/test_alpha_reconstruction.py)."""
-        s, f, w, nb_ = self.s, self.s.fluid, self.s.solid, self.s.nbh
+        s, f, nb_ = self.s, self.s.fluid, self.s.nbh
         if s.alpha is None:
             return np.zeros(f.n)
         vgrad = np.zeros((f.n, 4))
         velocity_gradient_pass(f.pos, f.vel, f.vol, f.phase, nb_.ff.index, nb_.ff.rows, s.opt.h, s.cubic, s.period,
                                vgrad)
-        acc = []
-        for alpha, vg in ((s.alpha, None), (s.alpha, vgrad), (None, None)):
-            out = np.empty_like(f.acc)
-            momentum_pass(f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
-                          w.pos, w.vel, s.wall_ghost, s.wall_rho, s.wall_pvol2, s.wall_mass, nb_.fs.index,
-                          nb_.fs.rows, s.opt.h, s.cubic, s.gx, s.gz, s.c0_t, alpha, s.alpha_within, vg, s.mu_t,
-                          s.wall_lam, s.period, out)
-            acc.append(out)
-        return f.mass * np.sum(f.vel * (acc[0] - acc[1]), axis=1)
+        rows = nb_.fs.rows
+        monaghan = self._acc(s.alpha, s.mu_t, s.wall_lam, rows, vgrad=None)
+        reconstructed = self._acc(s.alpha, s.mu_t, s.wall_lam, rows, vgrad=vgrad)
+        return f.mass * np.sum(f.vel * (monaghan - reconstructed), axis=1)
 
-    def _acc(self, alpha, mu, wall_lam, fs_rows) -> np.ndarray:
+    def _acc(self, alpha, mu, wall_lam, fs_rows, vgrad="run") -> np.ndarray:
+        """Eq. 4 with the terms asked for; ``vgrad`` "run": the run's own (reconstructed where it asks)."""
         s, f, w, nb_ = self.s, self.s.fluid, self.s.solid, self.s.nbh
+        if isinstance(vgrad, str):
+            vgrad = s.vgrad
         out = np.empty_like(f.acc)
         momentum_pass(f.pos, f.vel, f.rho, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
                       w.pos, w.vel, s.wall_ghost, s.wall_rho, s.wall_pvol2, s.wall_mass, nb_.fs.index, fs_rows,
                       s.opt.h, s.cubic, s.gx, s.gz, s.c0_t, alpha, s.alpha_within,
-                      s.vgrad if alpha is not None else None, mu, wall_lam, s.period, out)
+                      vgrad if alpha is not None else None, mu, wall_lam, s.period, out)
         return out
 
     def _rate(self, delta, fs_rows) -> np.ndarray:
@@ -121,8 +120,7 @@ class Budget:
     def energy(self) -> float:
         """Kinetic + potential + elastic energy of the fluid (J/m)."""
         s, f = self.s, self.s.fluid
-        kinetic = 0.5 * float(np.sum(f.mass * np.sum(f.vel ** 2, axis=1)))
-        potential = -float(np.sum(f.mass * (s.gx * f.pos[:, 0] + s.gz * f.pos[:, 1])))
+        kinetic, potential = energy_of_phase(f.pos, f.vel, f.mass, f.kind, f.phase, 0, s.gx, s.gz)
         return kinetic + potential + float(np.sum(f.mass * elastic_energy(f.rho, s.rho0_t[0], s.b_t[0], s.gamma_t[0])))
 
 
@@ -138,9 +136,9 @@ def run(study: str, values: dict, every: int, window: tuple[float, float] | None
     solver = scene.solver
     budget = Budget(solver)
     lo, hi = (window if window else (0.0, np.inf))
-    x_lo = bin_width * np.floor((float(solver.fluid.pos[:, axis].min()) - 1.0) / bin_width) if bin_width else 0.0
-    x_hi = float(solver.fluid.pos[:, axis].max()) + 1.0  # a paddle's stroke or a body's drift: a metre either way
-    edges = np.arange(x_lo, x_hi + bin_width, bin_width) if bin_width else None
+    first = bin_width * np.floor((float(solver.fluid.pos[:, axis].min()) - 1.0) / bin_width) if bin_width else 0.0
+    last = float(solver.fluid.pos[:, axis].max()) + 1.0  # a paddle's stroke or a body's drift: a metre either way
+    edges = np.arange(first, last + bin_width, bin_width) if bin_width else None
     acc = {"n": 0, "t_last": solver.t, "totals": np.zeros(5), "binned": None if edges is None else
            np.zeros((6, len(edges) - 1)), "series": [(solver.t, budget.energy(), *np.zeros(5))], "smooth": 0.0}
     step = solver.step
