@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,7 +34,9 @@ class Scene:
     "implicit"); coupling_schedule: when coupling.csv gets a row (default every step;
     None: no log).  align_to_outputs: shorten the step that would pass an output time (the
     snapshot_times, and the times of time-based schedules) so that it lands on it
-    (coupling.schedule.aligned_step)."""
+    (coupling.schedule.aligned_step).  settle_time (s): before t = 0 the fluid settles for that
+    long with the solids held and its velocities damped at settle_rate (1/s)
+    (FluidSolver.settle); 0: the run starts from the built state as it is."""
 
     name: str
     solver: FluidSolver
@@ -44,6 +47,8 @@ class Scene:
     probe_schedule: Schedule = field(default_factory=lambda: Schedule(steps=10))
     snapshot_schedule: Schedule | None = None
     snapshot_times: tuple[float, ...] = ()
+    settle_time: float = 0.0
+    settle_rate: float = 20.0
     participants: Mapping[int, StructureParticipant] = field(default_factory=dict)
     cfl: float = 0.25
     coupling: str | CouplingScheme = "explicit"
@@ -54,6 +59,10 @@ class Scene:
     def __post_init__(self) -> None:
         if not self.t_end > 0:
             raise ValueError(f"t_end: must be positive, got {self.t_end}")
+        if not self.settle_time >= 0:
+            raise ValueError(f"settle_time: must be 0 or positive (s), got {self.settle_time}")
+        if self.settle_time > 0 and not self.settle_rate > 0:
+            raise ValueError(f"settle_rate: must be positive (1/s), got {self.settle_rate}")
         if self.dt is not None:
             limit = self.solver.opt.max_stable_dt(0.0, cfl=self.cfl)
             if not self.dt > 0:
@@ -73,6 +82,13 @@ class Scene:
                              f"is a coupling.FixedStructure)")
         self.scheme: CouplingScheme = make_scheme(self.coupling, **self.coupling_options)
         self.scheme.check(self.participants)
+
+    def settle(self) -> dict:
+        """Settle the fluid before t = 0 (FluidSolver.settle) where settle_time asks for it;
+        returns what it did (empty where settle_time is 0)."""
+        if self.settle_time == 0:
+            return {}
+        return self.solver.settle(self.settle_time, self.settle_rate, self.dt, self.cfl)
 
 
 @dataclass
@@ -129,6 +145,9 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True, stop: Callable[
     ``resume``: a checkpoint of this scene's run in ``folder`` to go on from (its files are
     cut back to the checkpoint and appended to)."""
     solver = scene.solver
+    if resume is None and scene.settle_time > 0 and progress:
+        print(f"settling the still fluid for {scene.settle_time:g} s before t = 0 (settle_time)", file=sys.stderr)
+    settled = scene.settle() if resume is None else {}
     fluid = FluidParticipant(solver)
     scheme = scene.scheme
     scheme.initialize(fluid, scene.participants)
@@ -215,7 +234,7 @@ def run_scene(scene: Scene, folder: Path, progress: bool = True, stop: Callable[
                "iterations_mean": stats["iterations_sum"] / steps if solver.n_steps else 0.0,
                "iterations_max": int(stats["iterations_max"]),
                "steps_not_converged": int(stats["steps_not_converged"]), "fluid_wall_s": fluid.wall_s,
-               "coupling_wall_s": stats["coupling_wall_s"], "log_wall_s": stats["log_wall_s"]}
+               "coupling_wall_s": stats["coupling_wall_s"], "log_wall_s": stats["log_wall_s"]} | settled
     return RunResult(Path(folder), solver.n_steps, wall, rate, error, solver.t, summary, interrupted)
 
 

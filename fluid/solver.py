@@ -9,6 +9,7 @@ outside by a ``motion`` callback (the coupling layer) at t^{n+1/2} and t^{n+1}.
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass
 from typing import Callable, Mapping
 
@@ -709,6 +710,43 @@ class FluidSolver:
         cfl = dt * (self.opt.c_max + self.u_max) / self.opt.h
         if cfl > self.max_cfl:
             self.max_cfl = cfl
+
+    def settle(self, duration: float, rate: float, dt: float | None = None, cfl: float = 0.25) -> dict:
+        """Relax the fluid into the discrete equilibrium of its own passes before a run that
+        starts at rest: ``duration`` (s) of steps with every solid group held where it is and
+        the fluid's velocities damped by exp(-rate dt) after each step (``rate`` 1/s), then the
+        clock, the step count and the fluid's velocities back to 0.  ``dt`` (s): the run's
+        fixed step, or None for eqs. 17-19 at ``cfl``.  A lattice that starts hydrostatic is
+        not quite in balance where a kernel is cut by both a wall and the free surface: a wall
+        particle above the still water extrapolates (eq. 8) the top row's pressure, which the
+        cut kernel raises to about 1.5 rho g dx / 2, to a pressure that pushes the corner
+        particle away (wave tank, dx = 0.02 m: 0.46 m/s^2 down and away from the piston, 1.04 %
+        of sqrt(g d) at 0.1 s).  Returns the steps taken, the largest displacement (m) and the
+        largest speed (m/s) of the last settling step."""
+        if not duration > 0:
+            raise ValueError(f"settle_time: must be positive, got {duration}")
+        if not rate > 0:
+            raise ValueError(f"settle_rate: must be positive (1/s), got {rate}")
+        if self.t != 0.0:
+            raise ValueError(f"settle: the fluid must be at its initial state (t = {self.t} s)")
+        ident0, pos0 = self.fluid.ident.copy(), self.fluid.pos.copy()
+        steps = 0
+        while self.t < duration - 1e-12:
+            step_dt = dt if dt is not None else self.opt.max_stable_dt(self.u_max, cfl)
+            step_dt = min(step_dt, duration - self.t)
+            self.step(step_dt)
+            self.fluid.vel *= math.exp(-rate * step_dt)
+            steps += 1
+        f = self.fluid  # open boundaries may have created and deleted particles: match by id
+        _, now, then = np.intersect1d(f.ident, ident0, assume_unique=True, return_indices=True)
+        moved = float(np.hypot(*(f.pos[now] - pos0[then]).T).max(initial=0.0))
+        speed = self.u_max
+        f.vel[:] = 0.0
+        self.t = 0.0
+        self.n_steps = 0
+        self.u_max = 0.0
+        self.max_cfl = 0.0
+        return {"settle_steps": steps, "settle_max_displacement": moved, "settle_last_speed": speed}
 
     # -- loads, checkpoints -------------------------------------------------
     def group_loads(self, g: int) -> tuple[float, float, float]:

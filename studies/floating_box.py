@@ -457,4 +457,4 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
 
 
 STUDY = Study("floating_box", "freely floating box in waves (paper 3.5, Figs. 20-23) vs Ren et al. (2015)", Params,
-              build, report, quick={"dx": 0.02, "t_end": 0.01, "snapshot_time": 0.01, "pressure_snapshots": "0.01"}, prepare=prepare)
+              build, report, quick={"dx": 0.02, "t_end": 0.01, "snapshot_time": 0.01, "settle_time": 0.01, "pressure_snapshots": "0.01"}, prepare=prepare)

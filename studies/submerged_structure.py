@@ -180,5 +180,5 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
 
 
 STUDY = Study("submerged_structure", "submerged beam in the wave tank (paper 3.4, Figs. 16-19): sensor P*, loads, WG3",
-              Params, build, report, quick={"dx": 0.025, "t_end": 0.01, "snapshot_time": 0.01,
+              Params, build, report, quick={"dx": 0.025, "t_end": 0.01, "snapshot_time": 0.01, "settle_time": 0.01,
                                                    "pressure_snapshots": "0.01"})

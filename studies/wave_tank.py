@@ -71,6 +71,11 @@ class Params(Numerics):
     damping_start None: the paper's beach alone absorbs the waves; x (m): a damping zone
     (FluidOptions.damping) from there to the beach's top, at up to ``damping_beta`` (1/s).
     hold_piston: the piston stays at rest (a tank of still water, which must stay still).
+    settle_time (s), settle_rate (1/s): before t = 0 the still water settles that long with the
+    piston held and its velocities damped at that rate (FluidSolver.settle; 0: none).  Built
+    hydrostatic on the lattice, the free-surface particle beside the piston is not in
+    balance: the piston's wall particles above the water push it down and away at 0.46 m/s^2
+    (1.04 % of sqrt(g d) at 0.1 s, dx = 0.02 m, issue 11 part 4).
     wall_layers: particle layers of the bed, the beach, its end wall and the piston (None: as many
     as fill the kernel support, 3 at the paper's h = 1.5 dx, 4 at 2 dx).
     phases = 2: air ``air_height`` deep (the paper's d_a = 0.35 m) lies on the water from the
@@ -118,12 +123,16 @@ class Params(Numerics):
     snapshot_time: float = 16.0
     theory_order: int = 20
     hold_piston: bool = False
+    settle_time: float = 0.3
+    settle_rate: float = 20.0
     air_height: float = 0.35
     wall_layers: int | None = None
 
     def __post_init__(self) -> None:
         super().__post_init__()
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
+        require(self.settle_time >= 0, "settle_time", f"must be 0 or positive (s), got {self.settle_time}")
+        require(self.settle_rate > 0, "settle_rate", f"must be positive (1/s), got {self.settle_rate}")
         require(self.dx <= self.depth / 10, "dx", f"{self.dx} m is too coarse for d = {self.depth} m (need dx <= d/10)")
         require(self.H > 0, "H", f"the wave height must be positive (m), got {self.H}")
         require(self.T > 0, "T", f"the wave period must be positive (s), got {self.T}")
@@ -329,6 +338,7 @@ class Tank:
         return Scene(name, self.solver, p.t_end, self.dt, self.params, self.probes + list(probes or []),
                      Schedule(interval=p.probe_interval), Schedule(interval=p.snapshot_interval),
                      snapshot_times=times, participants=self.participants | dict(participants or {}), cfl=p.cfl,
+                     settle_time=p.settle_time, settle_rate=p.settle_rate,
                      **scene_options)
 
 
@@ -688,6 +698,6 @@ class FloatingBoxTankParams(Params):
 
 
 STUDY = Study("wave_tank", "the paper's wave tank (Fig. 11-14): piston waves vs stream function / Stokes II",
-              Params, build, report, quick={"dx": 0.025, "t_end": 0.05, "snapshot_time": 0.05})
+              Params, build, report, quick={"dx": 0.025, "t_end": 0.05, "snapshot_time": 0.05, "settle_time": 0.01})
 STUDY_FB = Study("wave_tank_fb", "the floating-box wave tank without the box (d = 0.4 m, T = 1.2 s)",
-                 FloatingBoxTankParams, build, report, quick={"dx": 0.03, "t_end": 0.05, "snapshot_time": 0.05})
+                 FloatingBoxTankParams, build, report, quick={"dx": 0.03, "t_end": 0.05, "snapshot_time": 0.05, "settle_time": 0.01})

@@ -117,8 +117,10 @@ def test_still_tank_starts_in_balance():
 
 
 def _still_tank_max_speed(p: Params, t_settle: float) -> float:
-    """Largest fluid speed (m/s) over every step after t_settle (s) of the tank with the piston held."""
+    """Largest fluid speed (m/s) over every step after t_settle (s) of the tank with the piston
+    held, from the settled state a run starts from (Params.settle_time)."""
     scene = build(p)
+    scene.settle()
     solver = scene.solver
     movers = {g: part for g, part in scene.participants.items() if part.moves}
 
@@ -133,15 +135,11 @@ def _still_tank_max_speed(p: Params, t_settle: float) -> float:
     return worst
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="reaches 1.04 % of sqrt(g d) at dx = 0.02 m, at t = 0.1 s: the piston's "
-                   "wall particles above the still water drive its free-surface corner (0.017 m/s at 0.1 s, decaying "
-                   "to 0.007 m/s by 0.2 s; 0.007 m/s with them cut at the water line); the flow along the beach's toe "
-                   "that grew to 0.019 m/s at 1 s is gone since the walls take part in the Antuono gradient "
-                   "(issue 11, part 4)")
 def test_still_tank_stays_at_rest():
     """The wave tank with its piston held still for 1 s keeps every fluid speed below 1 % of
-    sqrt(g d) after the first 0.1 s (issue 11, part 4)."""
+    sqrt(g d) after the first 0.1 s (issue 11, part 4).  Without the settling
+    (settle_time = 0) it reached 1.04 % at t = 0.1 s, dx = 0.02 m: the piston's wall particles
+    above the still water push its free-surface corner down and away."""
     p = Params(dx=0.02, hold_piston=True, t_end=1.0)
     worst = _still_tank_max_speed(p, 0.1)
     limit = 0.01 * np.sqrt(p.g * p.depth)
@@ -213,3 +211,25 @@ def test_velocity_array_averages_out_a_non_wave_velocity_at_the_wave_period():
     print(f"w1 error: mean {got['w1_err_stream_array']:+.4f}, single gauges {lo:+.3f} to {hi:+.3f}")
     assert lo < -0.2 and hi > 0.2
     assert abs(got["w1_err_stream_array"]) < 0.03
+
+
+def test_settling_returns_the_still_tank_to_its_clock_start():
+    """FluidSolver.settle on the still tank: the clock and step count back to 0, the fluid at
+    rest, every particle moved by less than a tenth of dx, and the steps it took reported."""
+    p = Params(dx=0.02, hold_piston=True, t_end=1.0, settle_time=0.1)
+    scene = build(p)
+    before = scene.solver.fluid.pos.copy()
+    done = scene.settle()
+    solver = scene.solver
+    assert solver.t == 0.0 and solver.n_steps == 0
+    assert not solver.fluid.vel.any()
+    assert done["settle_steps"] == round(0.1 / scene.dt)
+    moved = np.hypot(*(solver.fluid.pos - before).T).max()
+    assert moved == pytest.approx(done["settle_max_displacement"])
+    assert 0 < moved < 0.1 * p.dx
+
+
+@pytest.mark.parametrize("field, value", [("settle_time", -0.1), ("settle_rate", 0.0)])
+def test_settling_refuses_bad_values(field, value):
+    with pytest.raises(ValueError, match=field):
+        Params(dx=0.02, **{field: value})
