@@ -147,6 +147,22 @@ def test_still_tank_stays_at_rest():
     assert worst < limit
 
 
+@pytest.mark.parametrize("h_factor", [
+    pytest.param(1.5, marks=pytest.mark.xfail(
+        strict=True, raises=AssertionError,
+        reason="at the paper's h = 1.5 dx the bed's first rows start to slide at 1.1 s near the piston and a "
+               "shear pulse of 0.037 m/s (2.3 % of sqrt(g d)) runs along the bed at about 2 m/s (issue 11, part 4)")),
+    2.0])
+def test_still_tank_stays_at_rest_for_longer(h_factor):
+    """The still tank over 2.5 s at dx = 0.02 m: below 1 % of sqrt(g d) after 0.1 s with
+    h = 2 dx (measured 0.54 %); at h = 1.5 dx the square lattice along the bed gives way."""
+    p = Params(dx=0.02, hold_piston=True, t_end=2.5, h_factor=h_factor)
+    worst = _still_tank_max_speed(p, 0.1)
+    limit = 0.01 * np.sqrt(p.g * p.depth)
+    print(f"h = {h_factor} dx: max |u| after 0.1 s: {worst:.4f} m/s = {worst / limit:.2f} % of sqrt(g d)")
+    assert worst < limit
+
+
 def test_velocity_gauge_reads_the_stream_function_on_the_tank_lattice():
     """The velocity gauge and its first-harmonic fit, fed the stream-function velocities on the
     wave tank's own particles (the lattice at rest, the field set at each sample time), return

@@ -1,5 +1,6 @@
 """Issue 11 part 4: the wave tank with the piston held still; max |u| over time and
-where the fastest particles are."""
+where the fastest particles are, from the settled state a run starts from (Params.settle_time;
+'{"settle_time": 0}' starts from the built lattice as it is)."""
 import sys, json, numpy as np, math
 from studies.wave_tank import Params, build
 
@@ -7,6 +8,7 @@ def run(dx=0.02, t_end=0.5, every=0.01, top=5, fb=False, **kw):
     from studies.wave_tank import FloatingBoxTankParams
     p = (FloatingBoxTankParams if fb else Params)(dx=dx, t_end=t_end, **kw)
     sc = build(p)
+    print(sc.settle() or "no settling")
     s = sc.solver
     hold = lambda t: {}  # no group motion: the piston stays where it was built
     dt = sc.dt
