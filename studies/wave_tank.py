@@ -72,10 +72,13 @@ class Params(Numerics):
     (FluidOptions.damping) from there to the beach's top, at up to ``damping_beta`` (1/s).
     hold_piston: the piston stays at rest (a tank of still water, which must stay still).
     settle_time (s), settle_rate (1/s): before t = 0 the still water settles that long with the
-    piston held and its velocities damped at that rate (FluidSolver.settle; 0: none).  Built
-    hydrostatic on the lattice, the free-surface particle beside the piston is not in
-    balance: the piston's wall particles above the water push it down and away at 0.46 m/s^2
-    (1.04 % of sqrt(g d) at 0.1 s, dx = 0.02 m, issue 11 part 4).
+    piston held and its velocities damped at that rate (FluidSolver.settle; 0: none; None:
+    `settle_seconds`, 0.3 s for one phase and none for two).  Built hydrostatic on the
+    lattice, the free-surface particle beside the piston is not in balance: the piston's wall
+    particles above the water push it down and away at 0.46 m/s^2 (1.04 % of sqrt(g d) at
+    0.1 s, dx = 0.02 m, issue 11 part 4).  With air above, 0.3 s of settling moved the air by
+    up to 6.6 cm and left it at 0.42 m/s, and after it the air of the open-top test reached
+    0.50 sqrt(g d) against 0.22 without (the water 1.2 % against 4.2 %).
     wall_layers: particle layers of the bed, the beach, its end wall and the piston (None: as many
     as fill the kernel support, 3 at the paper's h = 1.5 dx, 4 at 2 dx).
     phases = 2: air ``air_height`` deep (the paper's d_a = 0.35 m) lies on the water from the
@@ -123,7 +126,7 @@ class Params(Numerics):
     snapshot_time: float = 16.0
     theory_order: int = 20
     hold_piston: bool = False
-    settle_time: float = 0.3
+    settle_time: float | None = None
     settle_rate: float = 20.0
     air_height: float = 0.35
     wall_layers: int | None = None
@@ -131,7 +134,8 @@ class Params(Numerics):
     def __post_init__(self) -> None:
         super().__post_init__()
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
-        require(self.settle_time >= 0, "settle_time", f"must be 0 or positive (s), got {self.settle_time}")
+        require(self.settle_time is None or self.settle_time >= 0, "settle_time",
+                f"must be 0 or positive (s), got {self.settle_time}")
         require(self.settle_rate > 0, "settle_rate", f"must be positive (1/s), got {self.settle_rate}")
         require(self.dx <= self.depth / 10, "dx", f"{self.dx} m is too coarse for d = {self.depth} m (need dx <= d/10)")
         require(self.H > 0, "H", f"the wave height must be positive (m), got {self.H}")
@@ -266,6 +270,14 @@ class Params(Numerics):
         return PistonMotion(self.depth, self.H, self.T, order=self.order, ramp_periods=self.ramp_periods, g=self.g)
 
     @property
+    def settle_seconds(self) -> float:
+        """The settling before t = 0 (s): settle_time, or where None 0.3 s for one phase
+        and 0 for two (see the class docstring)."""
+        if self.settle_time is not None:
+            return self.settle_time
+        return 0.3 if self.phases == 1 else 0.0
+
+    @property
     def still_water_level(self) -> float:
         """The water lattice's top face (m): round(d / dx) rows of dx (as `lattice` fills them)."""
         return int(round(self.depth / self.dx)) * self.dx
@@ -338,7 +350,7 @@ class Tank:
         return Scene(name, self.solver, p.t_end, self.dt, self.params, self.probes + list(probes or []),
                      Schedule(interval=p.probe_interval), Schedule(interval=p.snapshot_interval),
                      snapshot_times=times, participants=self.participants | dict(participants or {}), cfl=p.cfl,
-                     settle_time=p.settle_time, settle_rate=p.settle_rate,
+                     settle_time=p.settle_seconds, settle_rate=p.settle_rate,
                      **scene_options)
 
 
