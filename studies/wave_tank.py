@@ -4,6 +4,7 @@ dissipative beach absorbs them; gauges compare the waves with theory
 (stream function and Stokes II from wavemaker/)."""
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from dataclasses import asdict, dataclass, replace
@@ -17,6 +18,7 @@ from coupling.output import iter_snapshots, read_series, read_snapshot
 from fluid import KIND_FLUID, KIND_MOVING, KIND_WALL, PHASE_AIR, FluidSolver, ParticleSet
 from fluid.eos import density_from_pressure
 from fluid.geometry import ON_LINE, bed_walls, lattice, polyline_signed_distance, water_above_bed
+from fluid.lattice_stability import growth_rate, least_stable_mode
 from fluid.open_boundary import OpenBoundary, label_buffers
 from fluid.particles import KIND_BUFFER
 from fluid.probes import GroupForce, MaxSpeed, VelocityGauge, WaveGauge
@@ -189,6 +191,20 @@ class Params(Numerics):
         if self.snapshot_time > self.t_end:
             warnings.warn(f"snapshot_time: {self.snapshot_time:g} s is after the run's end ({self.t_end:g} s): the "
                           f"snapshot plot shows the last snapshot instead", ParameterWarning, stacklevel=2)
+        if self.hold_piston:
+            self.check_still_lattice()
+
+    def check_still_lattice(self) -> None:
+        """Warn where the still water's square lattice is unstable under its pressure at this
+        kernel and h (fluid.lattice_stability): a tank held at rest then gives way near the
+        bed (h = 1.5 dx, dx = 0.02 m: 2.3 % of sqrt(g d) from about 1 s)."""
+        rate = _bed_growth_rate(self.kernel, self.h_factor, self.depth, self.dx, self.g)
+        if rate > 0:
+            warnings.warn(f"h_factor: the square lattice under pressure is unstable at h = {self.h_factor:g} dx "
+                          f"({self.kernel}; growth {rate:.3g} 1/s at the bed): held at rest, the water's bottom "
+                          f"rows start to slide after about {9 / rate:.2g} s (9 / rate; 1.1 s measured at 1.5 dx, "
+                          f"dx = 0.02 m); h = 2 dx is stable (benchmarks/results/still_water.md)",
+                          ParameterWarning, stacklevel=4)
 
     def check_wave(self) -> None:
         """The wave against its theory: below Miche's (1944) breaking limit, its height and
@@ -288,6 +304,14 @@ class Params(Numerics):
         rise = self.depth + self.freeboard
         x_end = self.flat_length + rise * self.beach_slope
         return np.array([[-0.5, 0.0], [self.flat_length, 0.0], [x_end, rise]])
+
+
+@functools.lru_cache(maxsize=16)
+def _bed_growth_rate(kernel: str, h_factor: float, depth: float, dx: float, g: float) -> float:
+    """Growth rate (1/s) of the square lattice's least stable mode at the bed's pressure
+    rho g d (fluid.lattice_stability; 0 where the lattice is stable)."""
+    eigenvalue = least_stable_mode(h_factor, "square", kernel)[0]
+    return growth_rate(eigenvalue, RHO_WATER * g * depth, RHO_WATER, dx)
 
 
 @dataclass(frozen=True)

@@ -249,3 +249,17 @@ def test_settling_returns_the_still_tank_to_its_clock_start():
 def test_settling_refuses_bad_values(field, value):
     with pytest.raises(ValueError, match=field):
         Params(dx=0.02, **{field: value})
+
+
+def test_a_still_tank_on_an_unstable_lattice_is_warned_about():
+    """hold_piston at the paper's h = 1.5 dx warns (naming h_factor) that the square lattice
+    gives way under the bed's pressure; at h = 2 dx, and with the piston moving, no warning."""
+    from studies.params import ParameterWarning
+
+    with pytest.warns(ParameterWarning, match="h_factor: the square lattice under pressure is unstable"):
+        Params(dx=0.02, hold_piston=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ParameterWarning)
+        warnings.filterwarnings("ignore", message="H: the wave is")
+        Params(dx=0.02, hold_piston=True, h_factor=2.0)
+        Params(dx=0.02)
