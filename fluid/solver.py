@@ -716,13 +716,12 @@ class FluidSolver:
         starts at rest: ``duration`` (s) of steps with every solid group held where it is and
         the fluid's velocities damped by exp(-rate dt) after each step (``rate`` 1/s), then the
         clock, the step count and the fluid's velocities back to 0.  ``dt`` (s): the run's
-        fixed step, or None for eqs. 17-19 at ``cfl``.  A lattice that starts hydrostatic is
-        not quite in balance where a kernel is cut by both a wall and the free surface: a wall
-        particle above the still water extrapolates (eq. 8) the top row's pressure, which the
-        cut kernel raises to about 1.5 rho g dx / 2, to a pressure that pushes the corner
-        particle away (wave tank, dx = 0.02 m: 0.46 m/s^2 down and away from the piston, 1.04 %
-        of sqrt(g d) at 0.1 s).  Returns the steps taken, the largest displacement (m) and the
-        largest speed (m/s) of the last settling step."""
+        fixed step, or None for eqs. 17-19 at ``cfl``.  What it is for: a lattice built
+        hydrostatic is not quite in balance where a kernel is cut by both a wall and the free
+        surface (studies.wave_tank.Params has the measured case).  Buffer particles of open
+        boundaries get their velocities back from their mirrors at the next step.  Returns the
+        steps taken, the largest displacement (m) and the largest speed (m/s) of the last
+        settling step."""
         if not duration > 0:
             raise ValueError(f"settle_time: must be positive, got {duration}")
         if not rate > 0:
