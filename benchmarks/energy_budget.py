@@ -209,7 +209,8 @@ def main() -> None:
         flux = None
         if hasattr(p, "T") and hasattr(p, "H"):
             from wavemaker.dispersion import group_velocity
-            flux = 0.5 * 1000.0 * p.g * (0.5 * p.H) ** 2 * float(group_velocity(p.T, p.depth, p.g))
+            depth = getattr(p, "still_water_level", p.depth)  # the water the lattice holds
+            flux = 0.5 * 1000.0 * p.g * (0.5 * p.H) ** 2 * float(group_velocity(p.T, depth, p.g))
             print(f"mean power per metre over {t0:.2f}-{t1:.2f} s (W/m per m); in brackets the first harmonic's "
                   f"decay it alone would cause (%/m, against F = {flux:.2f} W/m)")
         else:

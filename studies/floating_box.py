@@ -171,7 +171,7 @@ class Params(FloatingBoxTankParams):
     @property
     def box_rest(self) -> tuple[float, float]:
         """Initial centre of mass (m): box_x, and the draft's box centre height."""
-        return (self.box_x, self.depth - self.draft + 0.5 * self.box_height)
+        return (self.box_x, self.still_water_level - self.draft + 0.5 * self.box_height)
 
     @property
     def snapshot_times(self) -> tuple[float, ...]:
@@ -303,7 +303,7 @@ def _group_velocity(p: Params) -> float:
     """Linear group velocity (m/s) of the study's wave."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", WaveTheoryWarning)
-        return float(group_velocity(p.T, p.depth, p.g))
+        return float(group_velocity(p.T, p.still_water_level, p.g))
 
 
 def steady_start(p: Params) -> float:
@@ -389,7 +389,7 @@ def response(p: Params, sim: dict) -> dict:
     t = sim["time"]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", WaveTheoryWarning)
-        length = float(wavelength(p.T, p.depth, p.g))
+        length = float(wavelength(p.T, p.still_water_level, p.g))
     start = steady_start(p)
     window = whole_periods(start, float(t[-1]), p.T)
     out: dict = {"response_window_s": list(window), "wave_steepness": p.H / length}

@@ -139,7 +139,7 @@ def report(p: Params, scene: Scene, result: RunResult, folder: Path) -> dict:
             out[f"pstar{tag}_amplitude{wname}"] = o["half_range"]
             out[f"pstar{tag}_a1{wname}"] = o["a1"]
             out[f"pstar{tag}_period{wname}"] = o["period"]
-    out["pstar_hydrostatic_at_sensor"] = (p.depth - p.sensor_z) / p.depth
+    out["pstar_hydrostatic_at_sensor"] = (p.still_water_level - p.sensor_z) / p.depth
     out["pstar_paper"] = {"mean": 0.6, "amplitude": 0.6, "period": 1.3, "from": "Fig. 16 and text, t >= 3 s"}
     curves(folder / "pressure_sensor.png", "Submerged beam: P* on the sensor (paper Fig. 16)", "t (s)",
            "P* = P / (rho g d)",

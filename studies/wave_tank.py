@@ -191,6 +191,11 @@ class Params(Numerics):
         if self.snapshot_time > self.t_end:
             warnings.warn(f"snapshot_time: {self.snapshot_time:g} s is after the run's end ({self.t_end:g} s): the "
                           f"snapshot plot shows the last snapshot instead", ParameterWarning, stacklevel=2)
+        if abs(self.still_water_level - self.depth) > 1e-9 * self.depth:
+            warnings.warn(f"depth: {self.depth:g} m is not a whole number of particle rows of dx = {self.dx:g} m: the "
+                          f"water fills {round(self.depth / self.dx)} rows, {self.still_water_level:.6g} m deep, and "
+                          f"the piston's stroke and the reference waves are computed for that depth",
+                          ParameterWarning, stacklevel=2)
         if self.hold_piston:
             self.check_still_lattice()
 
@@ -283,7 +288,11 @@ class Params(Numerics):
         return list(parse_floats("gauges", self.gauges, "m"))
 
     def piston(self) -> PistonMotion:
-        return PistonMotion(self.depth, self.H, self.T, order=self.order, ramp_periods=self.ramp_periods, g=self.g)
+        """The piston's motion for the water the tank holds: its still_water_level, which is the
+        depth d where d is a whole number of rows of dx (the stroke, like every reference wave
+        drawn from this motion, is computed for that depth)."""
+        return PistonMotion(self.still_water_level, self.H, self.T, order=self.order, ramp_periods=self.ramp_periods,
+                            g=self.g)
 
     @property
     def settle_seconds(self) -> float:
@@ -577,7 +586,7 @@ def _envelope(p: Params, piston: PistonMotion, stream, s: dict, folder: Path) ->
     slope, intercept = np.polyfit(xs, np.log(a1), 1)
     tt = np.linspace(0.0, p.T, 400, endpoint=False)
     a1_stream = _harmonics(tt, np.asarray(stream.elevation(0.0, tt)), p.T, None)[0][0]
-    kappa_bed = bed_layer_decay_rate(p.T, p.depth, (p.mu if p.mu else WATER_MU) / RHO_WATER, p.g)
+    kappa_bed = bed_layer_decay_rate(p.T, p.still_water_level, (p.mu if p.mu else WATER_MU) / RHO_WATER, p.g)
     x_line = np.array([0.0, xs[-1]])
     curves(folder / "envelope_a1.png", "Wave tank: first-harmonic amplitude along the flat bed", "x (m)", "a1 (m)",
            [{"x": xs, "y": a1, "label": f"SPH, dx = {p.dx} m, {window[0]:.1f}-{window[1]:.1f} s", "style": "o",

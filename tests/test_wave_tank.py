@@ -261,5 +261,27 @@ def test_a_still_tank_on_an_unstable_lattice_is_warned_about():
     with warnings.catch_warnings():
         warnings.simplefilter("error", ParameterWarning)
         warnings.filterwarnings("ignore", message="H: the wave is")
+        warnings.filterwarnings("ignore", message="depth: ")
         Params(dx=0.02, hold_piston=True, h_factor=2.0)
         Params(dx=0.02)
+
+
+def test_piston_and_theory_take_the_depth_the_lattice_holds():
+    """d = 0.27 m at dx = 0.02 m fills 14 rows, 0.28 m: the user is told, and the piston's
+    stroke (and so every reference wave drawn from it) is the one for 0.28 m, which makes
+    H = 0.1 m there; the stroke for 0.27 m made waves 2.2 % higher (Biesel's transfer in
+    0.28 m).  At dx = 0.01 m the rows hold 0.27 m exactly and nothing is said."""
+    from studies.params import ParameterWarning
+    from wavemaker import height_from_stroke, stroke_from_height
+
+    with pytest.warns(ParameterWarning, match=r"depth: 0.27 m is not a whole number .* 0.28 m deep"):
+        p = Params(dx=0.02)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", WaveTheoryWarning)
+        piston = p.piston()
+    assert piston.depth == pytest.approx(0.28)
+    assert piston.stroke == pytest.approx(stroke_from_height(p.H, p.T, 0.28), rel=1e-9)
+    assert height_from_stroke(Params(dx=0.01).piston().stroke, p.T, 0.28) > 1.02 * p.H
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ParameterWarning)
+        assert Params(dx=0.01).piston().depth == 0.27
