@@ -81,6 +81,13 @@ class Params(Numerics):
     0.1 s, dx = 0.02 m, issue 11 part 4).  With air above, 0.3 s of settling moved the air by
     up to 6.6 cm and left it at 0.42 m/s, and after it the air of the open-top test reached
     0.50 sqrt(g d) against 0.22 without (the water 1.2 % against 4.2 %).
+    Kernel (h_factor None): for one phase h = 2 dx (Wendland C2, 4 wall layers), where the square
+    lattice of the still water is stable under its pressure (fluid.lattice_stability); at the
+    paper's h = 1.5 dx (``h_factor=1.5``) it is not: held still, the bed's rows slide (2.2 % of
+    sqrt(g d) within 1 s at dx = 0.01 m), and the waves lose twice as much along the bed (dx =
+    0.01 m, 20 s: 1.49 against 0.75 %/m; the velocity array's w1 -12.5 against -0.9 %;
+    benchmarks/results/still_water.md) at two thirds of the cost.  For two phases the paper's
+    1.5 dx, with which the two-phase tank was made and tested.
     wall_layers: particle layers of the bed, the beach, its end wall and the piston (None: as many
     as fill the kernel support, 3 at the paper's h = 1.5 dx, 4 at 2 dx).
     phases = 2: air ``air_height`` deep (the paper's d_a = 0.35 m) lies on the water from the
@@ -132,8 +139,11 @@ class Params(Numerics):
     settle_rate: float = 20.0
     air_height: float = 0.35
     wall_layers: int | None = None
+    h_factor: float | None = None
 
     def __post_init__(self) -> None:
+        if self.h_factor is None:  # a stable lattice for one phase; the paper's (tested) for two
+            self.h_factor = 2.0 if self.phases == 1 else 1.5
         super().__post_init__()
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
         require(self.settle_time is None or self.settle_time >= 0, "settle_time",

@@ -103,17 +103,20 @@ def test_wall_layers_follow_the_kernel():
         assert p.wall_layers == want and under.sum() == want and rows.size == want, (h, layers)
 
 
-def test_still_tank_starts_in_balance():
+@pytest.mark.parametrize(("h_factor", "bound_g"), [(1.5, 0.1), (2.0, 0.2)])
+def test_still_tank_starts_in_balance(h_factor, bound_g):
     """The wave tank's initial state is hydrostatic to within the free surface's kernel
-    truncation: no fluid particle starts with |a| above 0.1 g (before issue 11 part 4 the
-    fluid beside the beach's empty lattice cells started at 6.4 g, the top row at 0.5 g
-    where d is not a whole number of rows, as at dx = 0.02 m)."""
-    p = Params(dx=0.02, hold_piston=True)
+    truncation: no fluid particle starts with |a| above 0.1 g at h = 1.5 dx (before issue 11
+    part 4 the fluid beside the beach's empty lattice cells started at 6.4 g, the top row at
+    0.5 g where d is not a whole number of rows, as at dx = 0.02 m).  The top row's truncation
+    grows with the kernel's reach into the rows below it: 0.080 g at 1.5 dx, 0.160 g at 2 dx
+    (dx = 0.02 and 0.01 alike), which the settling before t = 0 takes out."""
+    p = Params(dx=0.02, hold_piston=True, h_factor=h_factor)
     solver = build(p).solver
     a = np.hypot(*solver.fluid.acc.T)
     worst = int(np.argmax(a))
     print(f"max |a| at t = 0: {a[worst]:.3f} m/s^2 at {solver.fluid.pos[worst]}")
-    assert a[worst] < 0.1 * p.g
+    assert a[worst] < bound_g * p.g
 
 
 def _still_tank_max_speed(p: Params, t_settle: float) -> float:
@@ -253,17 +256,19 @@ def test_settling_refuses_bad_values(field, value):
 
 def test_a_still_tank_on_an_unstable_lattice_is_warned_about():
     """hold_piston at the paper's h = 1.5 dx warns (naming h_factor) that the square lattice
-    gives way under the bed's pressure; at h = 2 dx, and with the piston moving, no warning."""
+    gives way under the bed's pressure; at h = 2 dx (one phase's default), and with the piston
+    moving, no warning."""
     from studies.params import ParameterWarning
 
     with pytest.warns(ParameterWarning, match="h_factor: the square lattice under pressure is unstable"):
-        Params(dx=0.02, hold_piston=True)
+        Params(dx=0.02, hold_piston=True, h_factor=1.5)
     with warnings.catch_warnings():
         warnings.simplefilter("error", ParameterWarning)
         warnings.filterwarnings("ignore", message="H: the wave is")
         warnings.filterwarnings("ignore", message="depth: ")
         Params(dx=0.02, hold_piston=True, h_factor=2.0)
-        Params(dx=0.02)
+        Params(dx=0.02, hold_piston=True)  # the default for one phase: h = 2 dx
+        Params(dx=0.02, h_factor=1.5)
 
 
 def test_piston_and_theory_take_the_depth_the_lattice_holds():
@@ -285,3 +290,11 @@ def test_piston_and_theory_take_the_depth_the_lattice_holds():
     with warnings.catch_warnings():
         warnings.simplefilter("error", ParameterWarning)
         assert Params(dx=0.01).piston().depth == 0.27
+
+
+def test_one_phase_tanks_default_to_a_stable_kernel_two_phases_to_the_papers():
+    """h_factor None: 2 dx for one phase (a square lattice stable under pressure, 4 wall layers),
+    the paper's 1.5 dx for two phases (3 layers); a value given is kept."""
+    assert (Params(dx=0.02).h_factor, Params(dx=0.02).wall_layers) == (2.0, 4)
+    assert (Params(dx=0.02, phases=2).h_factor, Params(dx=0.02, phases=2).wall_layers) == (1.5, 3)
+    assert Params(dx=0.02, h_factor=1.5).h_factor == 1.5
