@@ -87,7 +87,8 @@ class Params(Numerics):
     sqrt(g d) within 1 s at dx = 0.01 m), and the waves lose twice as much along the bed (dx =
     0.01 m, 20 s: 1.49 against 0.75 %/m; the velocity array's w1 -12.5 against -0.9 %;
     benchmarks/results/still_water.md) at two thirds of the cost.  For two phases the paper's
-    1.5 dx, with which the two-phase tank was made and tested.
+    1.5 dx, with which the two-phase tank was made and tested.  The floating box's tank keeps
+    1.5 dx for one phase too (FloatingBoxTankParams).
     wall_layers: particle layers of the bed, the beach, its end wall and the piston (None: as many
     as fill the kernel support, 3 at the paper's h = 1.5 dx, 4 at 2 dx).
     phases = 2: air ``air_height`` deep (the paper's d_a = 0.35 m) lies on the water from the
@@ -106,6 +107,8 @@ class Params(Numerics):
 
     PAPER_DT: ClassVar[float | None] = PAPER_DT
     PAPER_DX: ClassVar[float | None] = PAPER_DX
+    ONE_PHASE_H_FACTOR: ClassVar[float] = 2.0
+    """h / dx where h_factor is None and phases = 1 (see Kernel above)."""
 
     dx: float = 0.01
     depth: float = 0.27
@@ -143,7 +146,7 @@ class Params(Numerics):
 
     def __post_init__(self) -> None:
         if self.h_factor is None:  # a stable lattice for one phase; the paper's (tested) for two
-            self.h_factor = 2.0 if self.phases == 1 else 1.5
+            self.h_factor = self.ONE_PHASE_H_FACTOR if self.phases == 1 else 1.5
         super().__post_init__()
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
         require(self.settle_time is None or self.settle_time >= 0, "settle_time",
@@ -738,7 +741,13 @@ def _splash(p: Params, piston: PistonMotion, folder: Path) -> dict:
 @dataclass
 class FloatingBoxTankParams(Params):
     """The floating-box tank of section 3.5 without the box (Ren et al. 2015): d = 0.4 m,
-    H = 0.1 m, T = 1.2 s, flat bed 4.8 m from the piston, beach about 1:4."""
+    H = 0.1 m, T = 1.2 s, flat bed 4.8 m from the piston, beach about 1:4.  Its one-phase kernel
+    stays the paper's h = 1.5 dx: with the box in it at dx = 0.02 m, h = 2 dx raised the pitch's
+    first harmonic from -1.4 % to +40 % of Ren et al.'s and the surge rms from 0.049 to 0.062 m,
+    and the box has not been run at 2 dx at dx = 0.01 (benchmarks/results/structure_studies.md);
+    the tank without the box keeps the same kernel so that the two compare."""
+
+    ONE_PHASE_H_FACTOR: ClassVar[float] = 1.5
 
     depth: float = 0.4
     H: float = 0.1

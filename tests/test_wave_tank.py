@@ -294,7 +294,14 @@ def test_piston_and_theory_take_the_depth_the_lattice_holds():
 
 def test_one_phase_tanks_default_to_a_stable_kernel_two_phases_to_the_papers():
     """h_factor None: 2 dx for one phase (a square lattice stable under pressure, 4 wall layers),
-    the paper's 1.5 dx for two phases (3 layers); a value given is kept."""
+    the paper's 1.5 dx for two phases (3 layers) and for the floating box's tank; a value given
+    is kept."""
     assert (Params(dx=0.02).h_factor, Params(dx=0.02).wall_layers) == (2.0, 4)
     assert (Params(dx=0.02, phases=2).h_factor, Params(dx=0.02, phases=2).wall_layers) == (1.5, 3)
     assert Params(dx=0.02, h_factor=1.5).h_factor == 1.5
+    from studies import floating_box, submerged_structure
+    from studies.wave_tank import FloatingBoxTankParams
+
+    assert submerged_structure.Params(dx=0.02).h_factor == 2.0
+    # the floating box (and its tank without the box) keep the paper's kernel: see FloatingBoxTankParams
+    assert FloatingBoxTankParams(dx=0.02).h_factor == floating_box.Params(dx=0.02).h_factor == 1.5
