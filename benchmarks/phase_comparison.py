@@ -10,7 +10,8 @@ reused, so the two can be run apart; benchmarks/option_comparison.py), DIR/compa
 DIR/cavity_tstar_6.4.png (and the pressure at P4); for the wave tank DIR/beach_t16.png, the
 water on the beach at the snapshot time in both runs with the splash ringed (the paper's Fig.
 14 c, d).  The dam break runs both in the two-phase default tank (lid at 2 H) unless
-tank_height is set.  A parameter of the air alone (c_air, mu_air) goes to both runs; one phase
+tank_height is set, and every study runs both at the paper's h = 1.5 dx (two phases' default;
+one phase defaults to 2 dx in the dam break and the wave tank) unless h_factor is set.  A parameter of the air alone (c_air, mu_air) goes to both runs; one phase
 ignores it.
 """
 from __future__ import annotations
@@ -105,6 +106,8 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--set phases: this script runs both")
     if args.study == "dam_break" and "tank_height" not in values:  # the same tank for both: the two-phase default, 2 H
         values["tank_height"] = 2.0 * float(values.get("H", 0.3))
+    if "h_factor" not in values:  # the same kernel for both: two phases' default, the paper's 1.5 dx
+        values["h_factor"] = 1.5
     out = args.out or ROOT / "runs" / "phase_comparison" / args.study
     print(compare(args.study, values, "phases", ("1", "2"), out, "python benchmarks/phase_comparison.py "
                   + " ".join(sys.argv[1:] if argv is None else argv)))
