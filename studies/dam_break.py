@@ -72,13 +72,13 @@ class Params(Numerics):
     PAPER_DT: ClassVar[float | None] = PAPER_DT
     PAPER_DX: ClassVar[float | None] = PAPER_DX
     DEPTH_FIELD: ClassVar[str] = "H"
+    ONE_PHASE_H_FACTOR: ClassVar[float] = 2.0  # the references' kernel (see Kernel above)
 
     dx: float = PAPER_DX
     H: float = 0.3
     L: float = 0.6
     tank_length: float | None = None
     tank_height: float | None = None
-    h_factor: float | None = None
     wall_layers: int | None = None
     t_end: float | None = None
     probe_interval: float = 0.002
@@ -86,8 +86,6 @@ class Params(Numerics):
     smoothing: float = 0.05
 
     def __post_init__(self) -> None:
-        if self.h_factor is None:  # the references' kernel for one phase, the paper's (tested) for two
-            self.h_factor = 2.0 if self.phases == 1 else 1.5
         super().__post_init__()
         require(self.H > 0 and self.L > 0, "H", "the water column needs positive H and L")
         require(self.L <= self.tank, "L", f"water ({self.L} m long) outside the tank ({self.tank} m)")

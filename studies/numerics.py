@@ -42,6 +42,11 @@ def max_h_factor(layers: int) -> float:
     return (layers + 0.5) / SUPPORT_FACTOR
 
 
+PAPER_H_FACTOR = 1.5
+"""The paper's h / dx (section 3): every study's kernel for two phases, and for one phase where
+the study does not say otherwise (ONE_PHASE_H_FACTOR)."""
+
+
 @dataclass
 class Numerics:
     """dx (m); h = h_factor dx; kernel; alpha: artificial viscosity (eq. 5) or None; delta:
@@ -95,9 +100,10 @@ class Numerics:
     PAPER_DX: ClassVar[float | None] = None
     DEPTH_FIELD: ClassVar[str] = "depth"  # the parameter depth_scale comes from
     FREE_SURFACE: ClassVar[bool] = True  # a one-phase scene with a free surface at p = 0 (no background pressure)
+    ONE_PHASE_H_FACTOR: ClassVar[float] = PAPER_H_FACTOR  # h / dx where h_factor is None and phases = 1
 
     dx: float = 0.01
-    h_factor: float = 1.5
+    h_factor: float | None = None
     kernel: str = "wendland_c2"
     alpha: float | None = 0.05
     delta: float | None = 0.1
@@ -126,6 +132,8 @@ class Numerics:
     alpha_reconstruction: bool = False
 
     def __post_init__(self) -> None:
+        if self.h_factor is None:  # the study's kernel for one phase; the paper's (its tested two-phase runs) for two
+            self.h_factor = self.ONE_PHASE_H_FACTOR if self.phases == 1 else PAPER_H_FACTOR
         if hasattr(self, "wall_layers"):  # a study that builds its walls: None is what h_factor needs
             if self.wall_layers is None:
                 self.wall_layers = default_wall_layers(self.h_factor)

@@ -107,8 +107,7 @@ class Params(Numerics):
 
     PAPER_DT: ClassVar[float | None] = PAPER_DT
     PAPER_DX: ClassVar[float | None] = PAPER_DX
-    ONE_PHASE_H_FACTOR: ClassVar[float] = 2.0
-    """h / dx where h_factor is None and phases = 1 (see Kernel above)."""
+    ONE_PHASE_H_FACTOR: ClassVar[float] = 2.0  # see Kernel above
 
     dx: float = 0.01
     depth: float = 0.27
@@ -142,11 +141,8 @@ class Params(Numerics):
     settle_rate: float = 20.0
     air_height: float = 0.35
     wall_layers: int | None = None
-    h_factor: float | None = None
 
     def __post_init__(self) -> None:
-        if self.h_factor is None:  # a stable lattice for one phase; the paper's (tested) for two
-            self.h_factor = self.ONE_PHASE_H_FACTOR if self.phases == 1 else 1.5
         super().__post_init__()
         require(self.depth > 0, "depth", f"must be positive, got {self.depth}")
         require(self.settle_time is None or self.settle_time >= 0, "settle_time",
