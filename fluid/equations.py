@@ -108,23 +108,36 @@ CANDIDATES_MAX = 1024  # a cell's 3 x 3 candidates gathered at once (more: scann
 
 
 @nb.njit(cache=True, inline="always")
-def _append_gathered(i, xi, zi, cx, cz, cj, m, r2max, same, index, cur, end):
-    """_append_within over the m candidates gathered in cx, cz (positions) and cj (j - base)."""
+def _append_gathered(i, xi, zi, cx, cz, cj, within, m, r2max, same, index, cur, end):
+    """_append_within over the m candidates gathered in cx, cz (positions) and cj (j - base),
+    in two loops: the distance test of every candidate into ``within`` (0 or 1; a loop without
+    a store that depends on the last, which LLVM vectorises), then the branchless append
+    (each cj written at the cursor, which moves on by its test).  One fused loop, the cursor
+    carried from candidate to candidate through the test, ran 3.8 times slower at 148k
+    (31 against 8 ms for the fluid-fluid list, benchmarks/results/list_build.md).  Past the
+    segment's end the entries are counted, not written."""
     for k in range(m):
         dx = xi - cx[k]
         dz = zi - cz[k]
-        if cur < end:
-            index[cur] = cj[k]
         if same is not None:
-            cur += (dx * dx + dz * dz < r2max) & (cj[k] != i)
+            within[k] = (dx * dx + dz * dz < r2max) & (cj[k] != i)
         else:
-            cur += dx * dx + dz * dz < r2max
+            within[k] = dx * dx + dz * dz < r2max
+    if cur + m <= end:
+        for k in range(m):
+            index[cur] = cj[k]
+            cur += within[k]
+    else:
+        for k in range(m):
+            if cur < end:
+                index[cur] = cj[k]
+            cur += within[k]
     return cur
 
 
 @nb.njit(cache=True, parallel=True)
 def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, period, offsets, index, rows, need, widths,
-                         scratch_pos, scratch_j):
+                         scratch_pos, scratch_j, scratch_within):
     """Compressed rows of the particles j of set B within ``radius`` of each particle i of set
     A (j != i when ``same`` is given), gathered from the 3 x 3 cells around i's cell: row i is
     index[rows[i, 0] : rows[i, 0] + rows[i, 1]], each entry j - rows[i, 2].  Without
@@ -134,7 +147,9 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
     the width (two rows of cells across the domain) is under 2^16.  Set A is sorted by cell
     too, so consecutive particles share their cell: its candidates (positions and j - base)
     are gathered once per cell into the thread's rows of ``scratch_pos`` (threads, 2,
-    CANDIDATES_MAX) and ``scratch_j`` (threads, CANDIDATES_MAX), and
+    CANDIDATES_MAX) and ``scratch_j`` (threads, CANDIDATES_MAX: j - base), and
+    each particle of the cell tests them there into ``scratch_within`` (threads,
+    CANDIDATES_MAX), and
     each particle of the cell tests them there (22 % less time than scanning set B for each
     particle at 148k); a cell of more candidates is scanned in place.  In a domain periodic
     in x the columns wrap, each cell is scanned apart, and base is 0.  Block b of LIST_BLOCK
@@ -153,6 +168,7 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
         cx_buf = scratch_pos[tid, 0]
         cz_buf = scratch_pos[tid, 1]
         cj_buf = scratch_j[tid]
+        within_buf = scratch_within[tid]
         last_cell = -1
         m = 0
         base = 0
@@ -179,7 +195,8 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
                             cj_buf[m] = j - base
                             m += 1
                 if m >= 0:
-                    cur = _append_gathered(i - base, xi, zi, cx_buf, cz_buf, cj_buf, m, r2max, same, index, cur, end)
+                    cur = _append_gathered(i - base, xi, zi, cx_buf, cz_buf, cj_buf, within_buf, m, r2max, same, index,
+                                           cur, end)
                 else:
                     for dzc in range(-1, 2):
                         lo, hi = _row_range(bstart, acell[i], dzc, ncx, ncz)
@@ -250,12 +267,11 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
         base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
             j = base + ff[n]
-            if fphase[j] != fphase[i]:
-                continue
+            same = fphase[j] == fphase[i]  # a factor, not a branch: the loop vectorises
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
-            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) * inv_h, h, cubic) * fvol[j], frho[j] - frho[i])
+            t = _gradient_terms(dx, dz, kernel_f(np.sqrt(r2) * inv_h, h, cubic) * fvol[j] * same, frho[j] - frho[i])
             gx += t[0]
             gz += t[1]
             a11 -= t[2]
@@ -381,15 +397,16 @@ def _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, f
     div = vj * f * ((ui - fvel[j, 0]) * dx + (wi - fvel[j, 1]) * dz)
     diff = 0.0
     if delta is not None:
-        if fphase[j] == phi:
-            drho = frho[j] - rhoi
-            if hydro_t is not None:  # p_j - p_i = -rho_i g . r_ij, r_ij = (dx, dz)
-                dp = -rhoi * (gx * dx + gz * dz)
-                drho -= dp * (ha + hb * dp)
-            psi = -2.0 * drho * f * r2 / (r2 + eta2)
-            if rho_grad is not None:
-                psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
-            diff = psi * vj
+        drho = frho[j] - rhoi
+        if hydro_t is not None:  # p_j - p_i = -rho_i g . r_ij, r_ij = (dx, dz)
+            dp = -rhoi * (gx * dx + gz * dz)
+            drho -= dp * (ha + hb * dp)
+        psi = -2.0 * drho * f * r2 / (r2 + eta2)
+        if rho_grad is not None:
+            psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
+        # within a phase only, by a factor instead of a branch: a branch in the pair loop kept
+        # LLVM from vectorising continuity_pass and fused_pass (benchmarks/results/list_build.md)
+        diff = psi * vj * (fphase[j] == phi)
     return div, diff
 
 

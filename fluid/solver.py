@@ -166,6 +166,7 @@ class NeighbourList:
         threads = nb.config.NUMBA_NUM_THREADS  # the build's per-thread candidate buffers (equations.CANDIDATES_MAX)
         self._scratch_pos = np.zeros((threads, 2, CANDIDATES_MAX))
         self._scratch_j = np.zeros((threads, CANDIDATES_MAX), dtype=np.int64)
+        self._scratch_within = np.zeros((threads, CANDIDATES_MAX), dtype=np.int64)
         self.index = np.zeros(0, dtype=np.uint16)
         self.wide = False  # a build found a row spanning more than 2^16 particles: 32-bit entries from then on
         self.n_built = 0  # rows of the last build (their counts size the next one's segments)
@@ -227,7 +228,7 @@ class NeighbourList:
         while True:
             overflow = build_neighbour_list(a.pos, a_cells.cell, b.pos, b_cells.start, g.ncx, g.ncz, radius, flag,
                                             period, self._offsets, self.index, self.rows, self._need, self._width,
-                                            self._scratch_pos, self._scratch_j)
+                                            self._scratch_pos, self._scratch_j, self._scratch_within)
             blocks = -(-a.n // LIST_BLOCK)
             if dtype == np.uint16 and blocks and self._width[:blocks].max() > 2**16:
                 self.wide = True  # a row's cells span more than 2^16 particles: 4-byte entries from now on
