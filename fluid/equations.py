@@ -64,20 +64,26 @@ LIST_BLOCK = 256  # rows of a neighbour list that one thread builds into one seg
 
 
 @nb.njit(cache=True)
-def _append_within(i, xi, zi, bpos, lo, hi, r2max, same, period, base, index, cur, end):
+def _append_within(i, xi, zi, bpos, lo, hi, r2max, same, period, base, within, index, cur, end):
     """Append to ``index`` from position cur the particles lo..hi-1 of set B within
     sqrt(r2max) of (xi, zi) (j != i where ``same``), each as j - base, writing only below
     ``end`` (the segment's end; past it the candidates are still counted); returns the new
-    position.  The append is branchless: j is written at the cursor, which moves on by the
-    comparison (about a third of the candidates are accepted, so a branch would be mispredicted)."""
-    for j in range(lo, hi):
-        if same is not None and j == i:
-            continue
-        dx = _wrap(xi - bpos[j, 0], period)
-        dz = zi - bpos[j, 1]
-        if cur < end:
-            index[cur] = j - base
-        cur += dx * dx + dz * dz < r2max
+    position.  In chunks of ``within``'s length, two loops each as in _append_gathered: the
+    distance test (vectorised), then the branchless append."""
+    chunk = within.shape[0]
+    for c0 in range(lo, hi, chunk):
+        c1 = min(c0 + chunk, hi)
+        for j in range(c0, c1):
+            dx = _wrap(xi - bpos[j, 0], period)
+            dz = zi - bpos[j, 1]
+            if same is not None:
+                within[j - c0] = (dx * dx + dz * dz < r2max) & (j != i)
+            else:
+                within[j - c0] = dx * dx + dz * dz < r2max
+        for j in range(c0, c1):
+            if cur < end:
+                index[cur] = j - base
+            cur += within[j - c0]
     return cur
 
 
@@ -200,7 +206,8 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
                 else:
                     for dzc in range(-1, 2):
                         lo, hi = _row_range(bstart, acell[i], dzc, ncx, ncz)
-                        cur = _append_within(i, xi, zi, bpos, lo, hi, r2max, same, None, base, index, cur, end)
+                        cur = _append_within(i, xi, zi, bpos, lo, hi, r2max, same, None, base, within_buf, index,
+                                             cur, end)
             else:
                 cx = acell[i] % ncx
                 cz = acell[i] // ncx
@@ -211,7 +218,7 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
                     for dxc in range(-1, 2):
                         cell = rz * ncx + (cx + dxc + ncx) % ncx
                         cur = _append_within(i, xi, zi, bpos, bstart[cell], bstart[cell + 1], r2max, same, period,
-                                             0, index, cur, end)
+                                             0, within_buf, index, cur, end)
             rows[i, 0] = first
             rows[i, 1] = cur - first
             rows[i, 2] = base
