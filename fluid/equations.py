@@ -254,7 +254,8 @@ def _renormalised(a11, a12, a21, a22, det, gx, gz):
 
 
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
-def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, fs, fsn, h, cubic, period, grad_out):
+def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, fs, fsn, h, cubic, period, grad_out,
+                          mono=None):
     """Renormalised density gradient <grad rho>^L_i = sum (rho_j - rho_i) L_i grad_i W_ij V_j,
     L_i = (sum r_ji (x) grad_i W_ij V_j)^-1, over fluid j of the same phase and solid j with
     their Adami densities of i's phase (eq. 8, from the last wall pass), so that a particle beside a wall
@@ -274,7 +275,9 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
         base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
             j = base + ff[n]
-            same = fphase[j] == fphase[i]  # a factor, not a branch: the loop vectorises
+            same = 1.0  # one phase (``mono``): j's phase is not read
+            if mono is None:
+                same = 1.0 * (fphase[j] == fphase[i])  # a factor, not a branch: the loop vectorises
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -313,7 +316,7 @@ VGRAD_DET_MIN = 0.1  # det A below which the velocity gradient is left out (a sp
 
 
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
-def velocity_gradient_pass(fpos, fvel, fvol, fphase, ff, ffn, h, cubic, period, grad_out):
+def velocity_gradient_pass(fpos, fvel, fvol, fphase, ff, ffn, h, cubic, period, grad_out, mono=None):
     """Renormalised velocity gradient of each fluid particle over the fluid of its phase,
     <grad u>^L_i = sum (u_j - u_i) (x) L_i grad_i W_ij V_j (1/s; grad_out[i] = du/dx, du/dz,
     dw/dx, dw/dz), L_i as in density_gradient_pass but from the fluid alone: a wall or a free
@@ -338,7 +341,9 @@ def velocity_gradient_pass(fpos, fvel, fvol, fphase, ff, ffn, h, cubic, period, 
         base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
             j = base + ff[n]
-            same = fphase[j] == fphase[i]
+            same = 1.0  # one phase (``mono``): j's phase is not read
+            if mono is None:
+                same = 1.0 * (fphase[j] == fphase[i])
             dx = _wrap(xi - fpos[j, 0], period)
             dz = zi - fpos[j, 1]
             r2 = dx * dx + dz * dz
@@ -396,10 +401,11 @@ def _hydrostatic_slopes(rho, eos):
 
 @nb.njit(cache=True, inline="always")
 def _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, fvol, fphase, delta, rho_grad,
-                           hydro_t, ha, hb, gx, gz, eta2):
+                           hydro_t, ha, hb, gx, gz, eta2, mono):
     """Fluid neighbour j's share of eq. 3 for particle i: (V_j u_ij . grad_i W_ij, its density
     diffusion psi_ij V_j before the factor delta h c0; 0 for a pair of two phases), shared by
-    continuity_pass and fused_pass.  r_ji . grad_i W = -F r^2."""
+    continuity_pass and fused_pass.  r_ji . grad_i W = -F r^2.  ``mono`` not None: one phase, so
+    j's phase is not read (see momentum_pass)."""
     vj = fvol[j]
     div = vj * f * ((ui - fvel[j, 0]) * dx + (wi - fvel[j, 1]) * dz)
     diff = 0.0
@@ -413,7 +419,10 @@ def _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, f
             psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
         # within a phase only, by a factor instead of a branch: a branch in the pair loop kept
         # LLVM from vectorising continuity_pass and fused_pass (benchmarks/results/list_build.md)
-        diff = psi * vj * (fphase[j] == phi)
+        if mono is not None:
+            diff = psi * vj
+        else:
+            diff = psi * vj * (fphase[j] == phi)
     return div, diff
 
 
@@ -434,27 +443,45 @@ def pair_viscosities(mu, form: str = "sum") -> np.ndarray:
 
 @nb.njit(cache=True, inline="always")
 def _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2, fmass, fphase,
-                         c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2):
+                         c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2, mono):
     """Fluid neighbour j's share of eq. 4's sums for particle i (pressure, artificial and
-    laminar viscosity; see momentum_pass), shared by momentum_pass and fused_pass."""
+    laminar viscosity; see momentum_pass), shared by momentum_pass and fused_pass.  With
+    both viscosities their denominators come from one division, 1 / ((r^2 + eta^2)
+    (rho_i + rho_j) rho_j); ``mono`` not None (one phase): j's sound speed and viscosity are
+    i's, so j's phase is not read (the gathers of fphase[j] and its table entries cost the
+    momentum pass about a tenth, benchmarks/results/list_build.md)."""
     s = -(pvi + fpvol2[j]) * inv_mi
     uij = ui - fvel[j, 0]
     wij = wi - fvel[j, 1]
+    rhoj = frho[j]
+    e = r2 + eta2
+    qa = 0.0  # 1 / ((r^2 + eta^2) (rho_i + rho_j)): the artificial viscosity's
+    ql = 0.0  # 1 / ((r^2 + eta^2) rho_i rho_j): the laminar term's
+    if alpha is not None and mu_t is not None:
+        q = 1.0 / (e * (rhoi + rhoj) * rhoj)
+        qa = q * rhoj
+        ql = q * (rhoi + rhoj) / rhoi  # 1 / rho_i is loop-invariant: LLVM hoists it
+    elif alpha is not None:
+        qa = 1.0 / (e * (rhoi + rhoj))
+    elif mu_t is not None:
+        ql = 1.0 / (e * rhoi * rhoj)
     if alpha is not None:
         # eqs. 5-6 for approaching pairs only: min(u_ij . r_ij, 0), without a branch;
-        # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j)) with one division
+        # 0.5 (c_i + c_j) mu_ij / (0.5 (rho_i + rho_j))
         if vgrad is not None:  # FluidOptions.alpha_reconstruction (pruned where off)
             ur = min(_reconstructed_approach(i, j, dx, dz, uij, wij, vgrad), 0.0)
         else:
             ur = min(uij * dx + wij * dz, 0.0)
-        art = fmass[j] * alpha * (ci + c0_t[fphase[j]]) * h * ur / ((r2 + eta2) * (rhoi + frho[j]))
+        cj = ci if mono is not None else c0_t[fphase[j]]
+        art = fmass[j] * alpha * (ci + cj) * h * ur * qa
         if alpha_within is not None:  # within a phase only (pruned unless two phases ask for it)
             art *= fphase[j] == phi
         s += art
     ax = s * f * dx
     az = s * f * dz
     if mu_t is not None:
-        v = fmass[j] * mu_t[phi, fphase[j]] * f * r2 / (rhoi * frho[j] * (r2 + eta2))
+        mu_ij = mu_t[phi, phi] if mono is not None else mu_t[phi, fphase[j]]
+        v = fmass[j] * mu_ij * f * r2 * ql
         ax += v * uij
         az += v * wij
     return ax, az
@@ -480,7 +507,7 @@ def _momentum_wall_pair(j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, wghost
 def continuity_pass(
     fpos, fvel, frho, fvol, fphase, ff, ffn,
     spos, svel, svol, fs, fsn,
-    h, cubic, c0_t, delta, rho_grad, hydro_t, gx, gz, period, drho_out,
+    h, cubic, c0_t, delta, rho_grad, hydro_t, gx, gz, period, drho_out, mono=None,
 ):
     """Eq. 3: D rho_i/Dt = rho_i sum_j V_j u_ij . grad_i W_ij + delta_i over fluid and solid j.
 
@@ -521,7 +548,7 @@ def continuity_pass(
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             dv, df = _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, fvol, fphase, delta,
-                                            rho_grad, hydro_t, ha, hb, gx, gz, eta2)
+                                            rho_grad, hydro_t, ha, hb, gx, gz, eta2, mono)
             div += dv
             diff += df
         base = fsn[i, 2]
@@ -641,7 +668,7 @@ def wall_pass(
 def momentum_pass(
     fpos, fvel, frho, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, wghost, wrho, wpvol2, wmass, fs, fsn,
-    h, cubic, gx, gz, c0_t, alpha, alpha_within, vgrad, mu_t, wall_lam, period, acc_out,
+    h, cubic, gx, gz, c0_t, alpha, alpha_within, vgrad, mu_t, wall_lam, period, acc_out, mono=None,
 ):
     """Eq. 4 for fluid i over fluid and solid j:
 
@@ -668,7 +695,8 @@ def momentum_pass(
     is a tangential drag of nu ~ alpha h c0 / 8 (hundreds of times water's) on a
     sliding particle, which slows a surge front and stops a run-up jet (issue 11).
     ``alpha`` None: no artificial viscosity; ``mu_t`` (phases x phases, the pairs' viscosity
-    sums) None: no laminar viscosity.
+    sums) None: no laminar viscosity.  ``mono`` not None: every particle is of one phase, so no
+    pass reads a neighbour's phase (the pair passes' ``mono`` alike).
     """
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
@@ -692,7 +720,7 @@ def momentum_pass(
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             px, pz = _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
-                                          fmass, fphase, c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2)
+                                          fmass, fphase, c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2, mono)
             ax += px
             az += pz
         base = fsn[i, 2]
@@ -715,7 +743,7 @@ def fused_pass(
     fpos, fvel, frho, fvol, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, svol, wghost, wrho, wpvol2, wmass, fs, fsn,
     h, cubic, gx, gz, c0_t, alpha, alpha_within, vgrad, delta, rho_grad, hydro_t, mu_t, wall_lam, period, drho_out,
-    acc_out,
+    acc_out, mono=None,
 ):
     """Eq. 3 and eq. 4 in one neighbour loop (the one-pass scheme, integrator.py): the
     continuity rate of continuity_pass and the acceleration of momentum_pass, term for
@@ -749,11 +777,11 @@ def fused_pass(
             r2 = dx * dx + dz * dz
             f = kernel_f(np.sqrt(r2) * inv_h, h, cubic)
             dv, df = _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, fvol, fphase, delta,
-                                            rho_grad, hydro_t, ha, hb, gx, gz, eta2)
+                                            rho_grad, hydro_t, ha, hb, gx, gz, eta2, mono)
             div += dv
             diff += df
             px, pz = _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci, fvel, frho, fpvol2,
-                                          fmass, fphase, c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2)
+                                          fmass, fphase, c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2, mono)
             ax += px
             az += pz
         base = fsn[i, 2]

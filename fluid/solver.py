@@ -373,6 +373,7 @@ class FluidSolver:
             WALL_SHARED if options.wall_pressure == "shared" else WALL_PER_PHASE)
         self.mu_t = None if options.mu is None else pair_viscosities(options.mu, options.mu_across_phases)
         self.alpha_within = None if self.n_phases == 1 or options.alpha_across_phases else 1
+        self.mono = 1 if self.n_phases == 1 else None  # the pair passes' one-phase flag (compile time)
         self.cubic = cubic_flag(options.kernel)
         self.alpha = options.alpha
         self.delta = options.delta
@@ -536,11 +537,13 @@ class FluidSolver:
         h, cubic = self.opt.h, self.cubic
         if self.rho_grad is not None:
             density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
-                                  s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.rows, h, cubic, self.period, self.rho_grad)
+                                  s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.rows, h, cubic, self.period, self.rho_grad,
+                                  self.mono)
         continuity_pass(
             f.pos, f.vel, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
             s.pos, s.vel, s.vol, nb_.fs.index, nb_.fs.rows,
             h, cubic, self.c0_t, self.delta, self.rho_grad, self.hydro_t, self.gx, self.gz, self.period, f.drho,
+            self.mono,
         )
 
     def _walls(self) -> None:
@@ -558,7 +561,7 @@ class FluidSolver:
         if self.vgrad is not None:
             f, nb_ = self.fluid, self.nbh
             velocity_gradient_pass(f.pos, f.vel, f.vol, f.phase, nb_.ff.index, nb_.ff.rows, self.opt.h, self.cubic,
-                                   self.period, self.vgrad)
+                                   self.period, self.vgrad, self.mono)
 
     def _momentum(self) -> None:
         f, s, nb_ = self.fluid, self.solid, self.nbh
@@ -568,7 +571,7 @@ class FluidSolver:
             s.pos, s.vel, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index, nb_.fs.rows,
             self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.vgrad, self.mu_t,
             self.wall_lam, self.period,
-            f.acc,
+            f.acc, self.mono,
         )
 
     def _fused(self) -> None:
@@ -579,14 +582,14 @@ class FluidSolver:
         if self.rho_grad is not None:
             density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
                                   s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.rows, h, cubic, self.period,
-                                  self.rho_grad)
+                                  self.rho_grad, self.mono)
         self._velocity_gradient()
         fused_pass(
             f.pos, f.vel, f.rho, f.vol, f.pvol2, f.mass, f.phase, nb_.ff.index, nb_.ff.rows,
             s.pos, s.vel, s.vol, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index,
             nb_.fs.rows, h, cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.vgrad, self.delta,
             self.rho_grad, self.hydro_t, self.mu_t,
-            self.wall_lam, self.period, f.drho, f.acc,
+            self.wall_lam, self.period, f.drho, f.acc, self.mono,
         )
         if self.open_boundaries:
             freeze_buffers(f.kind, f.acc, f.drho)
