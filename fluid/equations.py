@@ -119,9 +119,9 @@ def _append_gathered(i, xi, zi, cx, cz, cj, within, m, r2max, same, index, cur, 
     in two loops: the distance test of every candidate into ``within`` (0 or 1; a loop without
     a store that depends on the last, which LLVM vectorises), then the branchless append
     (each cj written at the cursor, which moves on by its test).  One fused loop, the cursor
-    carried from candidate to candidate through the test, ran 3.8 times slower at 148k
-    (31 against 8 ms for the fluid-fluid list, benchmarks/results/list_build.md).  Past the
-    segment's end the entries are counted, not written."""
+    carried from candidate to candidate through the test, ran 2.5 times slower at 148k
+    (40.3 against 15.9 ms for the fluid-fluid list, benchmarks/results/list_build.md).  Past
+    the segment's end the entries are counted, not written."""
     for k in range(m):
         dx = xi - cx[k]
         dz = zi - cz[k]
@@ -153,12 +153,11 @@ def build_neighbour_list(apos, acell, bpos, bstart, ncx, ncz, radius, same, peri
     the width (two rows of cells across the domain) is under 2^16.  Set A is sorted by cell
     too, so consecutive particles share their cell: its candidates (positions and j - base)
     are gathered once per cell into the thread's rows of ``scratch_pos`` (threads, 2,
-    CANDIDATES_MAX) and ``scratch_j`` (threads, CANDIDATES_MAX: j - base), and
-    each particle of the cell tests them there into ``scratch_within`` (threads,
-    CANDIDATES_MAX), and
-    each particle of the cell tests them there (22 % less time than scanning set B for each
-    particle at 148k); a cell of more candidates is scanned in place.  In a domain periodic
-    in x the columns wrap, each cell is scanned apart, and base is 0.  Block b of LIST_BLOCK
+    CANDIDATES_MAX) and ``scratch_j`` (threads, CANDIDATES_MAX: j - base), and each particle
+    of the cell tests them there into ``scratch_within`` (threads, CANDIDATES_MAX; 22 % less
+    time than scanning set B for each particle at 148k); a cell of more candidates is
+    scanned in place.  In a domain periodic in x the columns wrap, each cell is scanned apart,
+    and base is 0.  Block b of LIST_BLOCK
     rows is built by one thread into index[offsets[b] : offsets[b + 1]]; need[b] gets the
     entries it found, widths[b] its largest width.  Returns whether a block overflowed its
     segment (its rows are counted all the same; the caller resizes the segments by ``need``
@@ -418,7 +417,7 @@ def _continuity_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, phi, fvel, frho, f
         if rho_grad is not None:
             psi -= f * ((rho_grad[i, 0] + rho_grad[j, 0]) * dx + (rho_grad[i, 1] + rho_grad[j, 1]) * dz)
         # within a phase only, by a factor instead of a branch: a branch in the pair loop kept
-        # LLVM from vectorising continuity_pass and fused_pass (benchmarks/results/list_build.md)
+        # LLVM from vectorising continuity_pass (benchmarks/results/list_build.md)
         if mono is not None:
             diff = psi * vj
         else:
@@ -447,7 +446,7 @@ def _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci
     """Fluid neighbour j's share of eq. 4's sums for particle i (pressure, artificial and
     laminar viscosity; see momentum_pass), shared by momentum_pass and fused_pass.  With
     both viscosities their denominators come from one division, 1 / ((r^2 + eta^2)
-    (rho_i + rho_j) rho_j); ``mono`` not None (one phase): j's sound speed and viscosity are
+    (rho_i + rho_j) rho_i rho_j); ``mono`` not None (one phase): j's sound speed and viscosity are
     i's, so j's phase is not read (the gathers of fphase[j] and its table entries cost the
     momentum pass about a tenth, benchmarks/results/list_build.md)."""
     s = -(pvi + fpvol2[j]) * inv_mi
@@ -458,9 +457,10 @@ def _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci
     qa = 0.0  # 1 / ((r^2 + eta^2) (rho_i + rho_j)): the artificial viscosity's
     ql = 0.0  # 1 / ((r^2 + eta^2) rho_i rho_j): the laminar term's
     if alpha is not None and mu_t is not None:
-        q = 1.0 / (e * (rhoi + rhoj) * rhoj)
-        qa = q * rhoj
-        ql = q * (rhoi + rhoj) / rhoi  # 1 / rho_i is loop-invariant: LLVM hoists it
+        rr = rhoi * rhoj
+        q = 1.0 / (e * (rhoi + rhoj) * rr)
+        qa = q * rr
+        ql = q * (rhoi + rhoj)
     elif alpha is not None:
         qa = 1.0 / (e * (rhoi + rhoj))
     elif mu_t is not None:
