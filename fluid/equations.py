@@ -445,8 +445,10 @@ def _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci
                          c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2, mono):
     """Fluid neighbour j's share of eq. 4's sums for particle i (pressure, artificial and
     laminar viscosity; see momentum_pass), shared by momentum_pass and fused_pass.  With
-    both viscosities their denominators come from one division, 1 / ((r^2 + eta^2)
-    (rho_i + rho_j) rho_i rho_j); ``mono`` not None (one phase): j's sound speed and viscosity are
+    both viscosities their denominators come from one pair division, 1 / ((r^2 + eta^2)
+    (rho_i + rho_j) rho_j) (the form 1 / (... rho_i rho_j) without the 1 / rho_i ran
+    differently compiled fresh and loaded from numba's cache, by 4e-8 of the box's force in
+    tests/test_run_faults.py: not kept); ``mono`` not None (one phase): j's sound speed and viscosity are
     i's, so j's phase is not read (the gathers of fphase[j] and its table entries cost the
     momentum pass about a tenth, benchmarks/results/list_build.md)."""
     s = -(pvi + fpvol2[j]) * inv_mi
@@ -457,10 +459,9 @@ def _momentum_fluid_pair(i, j, dx, dz, r2, f, ui, wi, rhoi, inv_mi, pvi, phi, ci
     qa = 0.0  # 1 / ((r^2 + eta^2) (rho_i + rho_j)): the artificial viscosity's
     ql = 0.0  # 1 / ((r^2 + eta^2) rho_i rho_j): the laminar term's
     if alpha is not None and mu_t is not None:
-        rr = rhoi * rhoj
-        q = 1.0 / (e * (rhoi + rhoj) * rr)
-        qa = q * rr
-        ql = q * (rhoi + rhoj)
+        q = 1.0 / (e * (rhoi + rhoj) * rhoj)
+        qa = q * rhoj
+        ql = q * (rhoi + rhoj) / rhoi
     elif alpha is not None:
         qa = 1.0 / (e * (rhoi + rhoj))
     elif mu_t is not None:
