@@ -47,7 +47,9 @@ def profile(study: str, dx: float, t_start: float, t_end: float, sets: dict) -> 
 
     for name in PASSES:
         setattr(solver, name, timed(name.strip("_"), getattr(solver, name)))
-    if solver.rho_grad is not None:  # the density gradient runs inside _continuity / _fused: time it apart
+    # Antuono's own gradient pass runs inside _continuity / _fused: time it apart (with
+    # antuono_gradient "with_momentum" there is none: the momentum pass sums the gradient)
+    if solver.rho_grad is not None:
         import fluid.solver as fs
         grad = fs.density_gradient_pass
         fs.density_gradient_pass = timed("density gradient", grad)

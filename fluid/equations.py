@@ -252,6 +252,21 @@ def _renormalised(a11, a12, a21, a22, det, gx, gz):
     return (a22 * gx - a21 * gz) / det, (-a12 * gx + a11 * gz) / det
 
 
+@nb.njit(cache=True, inline="always")
+def _store_density_gradient(i, a11, a12, a21, a22, gx, gz, grad_out):
+    """grad_out[i] = the renormalised density gradient from the sums A (a11..a22) and g (gx, gz)
+    of _gradient_terms, or 0 where det A < DET_MIN."""
+    det = a11 * a22 - a12 * a21
+    if det > DET_MIN:
+        # A_ab = sum r_ji^a gradW^b V_j; the sum is A^T grad rho
+        grad_out[i, 0], grad_out[i, 1] = _renormalised(a11, a12, a21, a22, det, gx, gz)
+    else:
+        # a truncated neighbourhood (free surface, splash): A is far from I and its inverse
+        # amplifies noise, so no correction (the pair term falls back to Molteni-Colagrossi)
+        grad_out[i, 0] = 0.0
+        grad_out[i, 1] = 0.0
+
+
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)
 def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, fs, fsn, h, cubic, period, grad_out,
                           mono=None):
@@ -300,15 +315,7 @@ def density_gradient_pass(fpos, frho, fvol, fphase, ff, ffn, spos, wrho, svol, f
             a12 -= t[3]
             a21 -= t[4]
             a22 -= t[5]
-        det = a11 * a22 - a12 * a21
-        if det > DET_MIN:
-            # A_ab = sum r_ji^a gradW^b V_j; the sum above is A^T grad rho
-            grad_out[i, 0], grad_out[i, 1] = _renormalised(a11, a12, a21, a22, det, gx, gz)
-        else:
-            # a truncated neighbourhood (free surface, splash): A is far from I and its inverse
-            # amplifies noise, so no correction (the pair term falls back to Molteni-Colagrossi)
-            grad_out[i, 0] = 0.0
-            grad_out[i, 1] = 0.0
+        _store_density_gradient(i, a11, a12, a21, a22, gx, gz, grad_out)
 
 
 VGRAD_DET_MIN = 0.1  # det A below which the velocity gradient is left out (a splash, a lone particle)
@@ -670,6 +677,7 @@ def momentum_pass(
     fpos, fvel, frho, fpvol2, fmass, fphase, ff, ffn,
     spos, svel, wghost, wrho, wpvol2, wmass, fs, fsn,
     h, cubic, gx, gz, c0_t, alpha, alpha_within, vgrad, mu_t, wall_lam, period, acc_out, mono=None,
+    grad_out=None, fvol=None, svol=None,
 ):
     """Eq. 4 for fluid i over fluid and solid j:
 
@@ -698,6 +706,11 @@ def momentum_pass(
     ``alpha`` None: no artificial viscosity; ``mu_t`` (phases x phases, the pairs' viscosity
     sums) None: no laminar viscosity.  ``mono`` not None: every particle is of one phase, so no
     pass reads a neighbour's phase (the pair passes' ``mono`` alike).
+
+    ``grad_out`` not None (with ``fvol``, ``svol``): the same loops also take Antuono's
+    renormalised density gradient of density_gradient_pass, term for term (the same pairs,
+    kernel gradients, densities and the walls' eq. 8 densities of i's phase), into grad_out
+    (FluidOptions.antuono_gradient "with_momentum": the next continuity pass reads it).
     """
     inv_h = 1.0 / h
     eta2 = 0.01 * h * h
@@ -713,6 +726,12 @@ def momentum_pass(
         ci = c0_t[phi]
         ax = 0.0
         az = 0.0
+        rgx = 0.0  # the density gradient's sums (grad_out only; pruned otherwise)
+        rgz = 0.0
+        a11 = 0.0
+        a12 = 0.0
+        a21 = 0.0
+        a22 = 0.0
         base = ffn[i, 2]
         for n in range(ffn[i, 0], ffn[i, 0] + ffn[i, 1]):
             j = base + ff[n]
@@ -724,6 +743,17 @@ def momentum_pass(
                                           fmass, fphase, c0_t, alpha, alpha_within, vgrad, mu_t, h, eta2, mono)
             ax += px
             az += pz
+            if grad_out is not None:
+                same = 1.0  # one phase (``mono``): j's phase is not read
+                if mono is None:
+                    same = 1.0 * (fphase[j] == phi)
+                t = _gradient_terms(dx, dz, f * fvol[j] * same, frho[j] - rhoi)
+                rgx += t[0]
+                rgz += t[1]
+                a11 -= t[2]
+                a12 -= t[3]
+                a21 -= t[4]
+                a22 -= t[5]
         base = fsn[i, 2]
         for n in range(fsn[i, 0], fsn[i, 0] + fsn[i, 1]):
             j = base + fs[n]
@@ -735,8 +765,18 @@ def momentum_pass(
                                          wmass, mu_t, wall_lam, eta2)
             ax += px
             az += pz
+            if grad_out is not None:
+                t = _gradient_terms(dx, dz, f * svol[j], wrho[j, phi] - rhoi)
+                rgx += t[0]
+                rgz += t[1]
+                a11 -= t[2]
+                a12 -= t[3]
+                a21 -= t[4]
+                a22 -= t[5]
         acc_out[i, 0] = ax + gx
         acc_out[i, 1] = az + gz
+        if grad_out is not None:
+            _store_density_gradient(i, a11, a12, a21, a22, rgx, rgz, grad_out)
 
 
 @nb.njit(cache=True, parallel=True, fastmath=PAIR_MATH)

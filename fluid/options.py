@@ -13,6 +13,7 @@ WALL_SHEARS = ("none", "laminar")
 PRECISIONS = ("double", "single")
 WALL_PRESSURES = ("per_phase", "shared")
 MU_ACROSS_PHASES = ("sum", "harmonic")
+ANTUONO_GRADIENTS = ("with_momentum", "own_pass")
 
 
 @dataclass(frozen=True)
@@ -23,7 +24,7 @@ class FluidOptions:
     phase, indexed by the particles' ``phase``; gravity (m/s^2); alpha:
     artificial viscosity (eq. 5) or None; delta: density-diffusion coefficient
     (eq. 3, typically 0.1) or None, in the ``delta_form`` of Molteni &
-    Colagrossi (2009), Antuono et al. (2012: a density-gradient pass more) or Fourtakas et
+    Colagrossi (2009), Antuono et al. (2012: a density gradient more, see antuono_gradient) or Fourtakas et
     al. (2019: hydrostatics taken out of the diffused difference, no extra pass); mu: dynamic viscosity per phase
     (Pa s) or None; wall_shear: how solids act on the fluid's shear, "none" (free
     slip) or "laminar" (no-slip through the laminar term with Adami's ghost velocity
@@ -63,6 +64,13 @@ class FluidOptions:
     gradients, limited as Frontiere, Raskin & Owen (2017) (equations._reconstructed_approach):
     a smooth flow's strain then takes no artificial viscosity, particle noise still does.  It
     costs a velocity-gradient pass.
+    antuono_gradient (delta_form "antuono", two-pass scheme): where the renormalised density
+    gradient is computed.  "with_momentum": inside the momentum pass at n (positions r^n,
+    densities rho^n, the walls' eq. 8 state at n), for the continuity pass at n + 1/2, which
+    reads the same densities rho^n at the half-drifted positions r^{n+1/2}: no pass of its own.
+    "own_pass": a pass of its own just before the continuity pass, at r^{n+1/2} (with rho^n and
+    the walls' state at n as well).  The two differ by the half drift u dt/2 of the positions
+    the gradient is taken at (README, "Speed").  The one-pass scheme always runs its own pass.
     """
 
     dx: float
@@ -87,6 +95,7 @@ class FluidOptions:
     alpha_across_phases: bool = True
     mu_across_phases: str = "sum"
     alpha_reconstruction: bool = False
+    antuono_gradient: str = "with_momentum"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dx) and self.dx > 0):
@@ -124,6 +133,8 @@ class FluidOptions:
         if self.alpha_reconstruction and self.alpha is None:
             raise ValueError("alpha_reconstruction: reconstructs the artificial viscosity's velocities, but alpha is "
                              "None (no artificial viscosity)")
+        if self.antuono_gradient not in ANTUONO_GRADIENTS:
+            raise ValueError(f"antuono_gradient: must be one of {ANTUONO_GRADIENTS}, got {self.antuono_gradient!r}")
         if self.scheme not in SCHEMES:
             raise ValueError(f"scheme: must be one of {SCHEMES}, got {self.scheme!r}")
         if self.wall_shear == "artificial":

@@ -56,6 +56,7 @@ class ParticleSet:
     pos_start: np.ndarray | None = None  # the one-pass scheme's r^n, u^n, rho^n within a step (fluid.integrator)
     vel_start: np.ndarray | None = None
     rho_start: np.ndarray | None = None
+    rho_grad: np.ndarray | None = None  # Antuono's density gradient (kg/m^4), carried from the momentum pass to the next continuity pass
     _spare: dict = field(default_factory=dict, repr=False)  # one sort buffer per (dtype, row shape): see reorder
     _store: dict = field(default_factory=dict, repr=False)
 
@@ -89,9 +90,11 @@ class ParticleSet:
     def array_names(self) -> tuple[str, ...]:
         names = ("pos", "vel", "acc", "rho", "drho", "p", "mass", "phase", "kind", "group", "ident", "vol", "pvol2",
                  "owner") + (() if self.body_xy is None else ("body_xy",))
-        if self.pos_start is None:
-            return names
-        return names + ("pos_start", "vel_start", "rho_start")
+        if self.pos_start is not None:
+            names += ("pos_start", "vel_start", "rho_start")
+        if self.rho_grad is not None:
+            names += ("rho_grad",)
+        return names
 
     def add_step_start(self) -> None:
         """Add the arrays of a step's starting state (r^n, u^n, rho^n) for the one-pass scheme."""
@@ -100,6 +103,13 @@ class ParticleSet:
         self.pos_start = self.pos.copy()
         self.vel_start = self.vel.copy()
         self.rho_start = self.rho.copy()
+
+    def add_density_gradient(self, dtype: type = np.float64) -> None:
+        """Add the density-gradient array (n, 2), kg/m^4: Antuono's delta-SPH computes it in one
+        pass and reads it in a later one, so it moves with the particles when they are sorted."""
+        if self._store:
+            raise ValueError("rho_grad: add the density gradient before reserving capacity")
+        self.rho_grad = np.zeros((self.n, 2), dtype=dtype)
 
     def store_single(self) -> None:
         """Keep SINGLE_FIELDS in float32 (FluidOptions.precision "single"); before ``reserve``."""

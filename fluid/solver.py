@@ -268,6 +268,7 @@ class Neighbourhood:
         self.fref = self._fref[: fluid.n]
         self.sref = np.zeros((solid.n, 2))
         self.solid_disp2 = 0.0  # solids' largest squared displacement since the last build
+        self.solid_sorted = False  # whether the last build re-sorted the solid set (scells' order)
         self.n_builds = 0
         self.generation = next(_GENERATIONS)  # unique per build: a checkpoint of the same build skips the lists
 
@@ -288,7 +289,8 @@ class Neighbourhood:
         """Re-sort both sets and rebuild the lists; (set name, index) of a particle outside the grid, or None."""
         self.resize_fluid(fluid.n)
         sets = [("fluid", self.fcells, fluid)]
-        if self.n_builds == 0 or self.solid_disp2 > 0.0:  # a still solid set stays sorted (a stable sort)
+        self.solid_sorted = self.n_builds == 0 or self.solid_disp2 > 0.0  # a still solid set stays sorted (stable)
+        if self.solid_sorted:
             sets.append(("solid", self.scells, solid))
         for name, cells, ps in sets:
             if ps.n and self.period is not None:
@@ -354,6 +356,11 @@ class FluidSolver:
         if single:
             fluid.store_single()
         work = np.float32 if single else np.float64  # the density gradient's and shift's storage
+        antuono = options.delta is not None and options.delta_form == "antuono"
+        if antuono:
+            fluid.add_density_gradient(work)  # a fluid array: sorted with the particles between its passes
+        # where the density gradient is computed: inside the momentum pass (two-pass, "with_momentum") or its own pass
+        self.gradient_with_momentum = antuono and not self.one_pass and options.antuono_gradient == "with_momentum"
         self.open_boundaries = tuple(open_boundaries)
         self._check_buffers(fluid)
         if self.open_boundaries:
@@ -435,12 +442,10 @@ class FluidSolver:
         self.wall_pvol2 = np.zeros((solid.n, nph))
         self.wall_ghost = np.repeat(solid.vel[:, None, :], nph, axis=1)
         self.wall_rho[:] = self.rho0_t[None, :]
+        self._wall_rho_spare = np.empty_like(self.wall_rho)  # the wall densities' sort buffer (_rebuild)
         self.wall_mass[:] = self.wall_rho * solid.vol[:, None]
-        antuono = options.delta is not None and options.delta_form == "antuono"
         fourtakas = options.delta is not None and options.delta_form == "fourtakas"
         self.hydro_t = np.stack([self.rho0_t, self.b_t, self.gamma_t], axis=1) if fourtakas else None
-        self._rho_grad = np.zeros((fluid.capacity, 2), dtype=work) if antuono else None
-        self.rho_grad = None if self._rho_grad is None else self._rho_grad[: fluid.n]
         self._vgrad = np.zeros((fluid.capacity, 4), dtype=work) if options.alpha_reconstruction else None
         self.vgrad = None if self._vgrad is None else self._vgrad[: fluid.n]
         self._shift = np.zeros((fluid.capacity, 2), dtype=work) if options.shifting is not None else None
@@ -493,8 +498,6 @@ class FluidSolver:
         """Make the first n rows of the fluid's storage the active particles (open boundaries)."""
         self.fluid.resize(n)
         self.nbh.resize_fluid(n)
-        if self._rho_grad is not None:
-            self.rho_grad = self._rho_grad[:n]
         if self._vgrad is not None:
             self.vgrad = self._vgrad[:n]
         if self._shift is not None:
@@ -513,7 +516,14 @@ class FluidSolver:
                 self.lifecycle[k] += getattr(res, k)
             if res.n_active != f.n:
                 self.resize_fluid(res.n_active)
-        return self.nbh.rebuild(self.fluid, self.solid)
+        bad = self.nbh.rebuild(self.fluid, self.solid)
+        if bad is None and self.nbh.solid_sorted and self.solid.n:
+            # the walls' eq. 8 densities are the solver's, not the solid set's: they follow its sort,
+            # since the density-gradient pass of the two-pass scheme's own-pass form reads them
+            # before the next wall pass (the other wall states are rewritten before they are read)
+            gather_rows(self.wall_rho, self.nbh.scells._order[: self.solid.n], self._wall_rho_spare)
+            self.wall_rho, self._wall_rho_spare = self._wall_rho_spare, self.wall_rho
+        return bad
 
     def _buffers(self, t: float) -> None:
         """Buffer particles' density and velocity at time t (s) from their mirror points (eqs. 9-11)."""
@@ -531,11 +541,17 @@ class FluidSolver:
                            g.x0, g.z0, g.size, g.ncx, g.ncz, self.opt.h, self.cubic, tb.point, tb.normal,
                            self._ob_modes, self._ob_vel, self.rho0_t, self.b_t, self.gamma_t, self.pb_t, f.p, f.pvol2)
 
+    @property
+    def rho_grad(self) -> np.ndarray | None:
+        """Antuono's renormalised density gradient of each fluid particle (kg/m^4), or None
+        where the delta-SPH form needs none (a fluid array: it moves with the sort)."""
+        return self.fluid.rho_grad
+
     # -- passes ----------------------------------------------------------
     def _continuity(self) -> None:
         f, s, nb_ = self.fluid, self.solid, self.nbh
         h, cubic = self.opt.h, self.cubic
-        if self.rho_grad is not None:
+        if self.rho_grad is not None and not self.gradient_with_momentum:
             density_gradient_pass(f.pos, f.rho, f.vol, f.phase, nb_.ff.index, nb_.ff.rows,
                                   s.pos, self.wall_rho, s.vol, nb_.fs.index, nb_.fs.rows, h, cubic, self.period, self.rho_grad,
                                   self.mono)
@@ -571,7 +587,7 @@ class FluidSolver:
             s.pos, s.vel, self.wall_ghost, self.wall_rho, self.wall_pvol2, self.wall_mass, nb_.fs.index, nb_.fs.rows,
             self.opt.h, self.cubic, self.gx, self.gz, self.c0_t, self.alpha, self.alpha_within, self.vgrad, self.mu_t,
             self.wall_lam, self.period,
-            f.acc, self.mono,
+            f.acc, self.mono, *((f.rho_grad, f.vol, s.vol) if self.gradient_with_momentum else ()),
         )
 
     def _fused(self) -> None:

@@ -3,7 +3,7 @@ and a run can be resumed.
 
 A ``FluidState`` holds copies of everything a step reads or writes: every array of the
 fluid and solid particle sets (in their current, cell-sorted order), the solver's work
-arrays (each phase's wall states and ghost velocities, particle and group forces, density gradients,
+arrays (each phase's wall states and ghost velocities, particle and group forces,
 the group table, the guard), the clock and statistics (t, n_steps, u_max, max_cfl) and
 the neighbourhood (cell lists, Verlet lists, reference positions of the last build,
 solids' displacement since it).  Restoring copies the state back into the solver's live
@@ -57,8 +57,6 @@ def _live_arrays(solver, neighbourhood: bool = True) -> dict[str, np.ndarray]:
     out["group_force"] = solver.group_force
     out["group_table"] = solver._table
     out["guard"] = solver._guard
-    if solver.rho_grad is not None:
-        out["rho_grad"] = solver.rho_grad
     if solver.shift is not None:
         out["shift"] = solver.shift
     if not neighbourhood:

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from fluid import FluidOptions
-from fluid.options import MU_ACROSS_PHASES, PRECISIONS, WALL_PRESSURES
+from fluid.options import ANTUONO_GRADIENTS, MU_ACROSS_PHASES, PRECISIONS, WALL_PRESSURES
 from fluid.kernels import SUPPORT_FACTOR
 
 from .params import ParameterError, ParameterWarning, require
@@ -83,6 +83,9 @@ class Numerics:
     2006's harmonic mean) for the laminar term of a water-air pair (FluidOptions).
     alpha_reconstruction: the artificial viscosity between velocities reconstructed to each pair's
     midpoint, so that it leaves a smooth flow alone (FluidOptions; README, "Wave damping").
+    antuono_gradient: with delta_form "antuono", "with_momentum" (the density gradient computed
+    inside the momentum pass at n for the continuity pass at n + 1/2: no pass of its own) or
+    "own_pass" (its own pass at n + 1/2) (FluidOptions; README, "Speed").
     rho_band: the run guard's density band (low, high) as fractions of rho0 (FluidOptions.rho_band);
     None: the engine's default, 0.8-1.2.  A violent impact can pass it for a few steps: the dam
     break with no-slip walls at dt = 1e-4 s reaches 1.24 rho0 at its second impact and recovers
@@ -130,6 +133,7 @@ class Numerics:
     alpha_across_phases: bool = True
     mu_across_phases: str = "sum"
     alpha_reconstruction: bool = False
+    antuono_gradient: str = "with_momentum"
 
     def __post_init__(self) -> None:
         if self.h_factor is None:  # the study's kernel for one phase; the paper's (its tested two-phase runs) for two
@@ -171,6 +175,9 @@ class Numerics:
                 f"must be true or false, got {self.alpha_reconstruction!r}")
         require(not self.alpha_reconstruction or self.alpha is not None, "alpha_reconstruction",
                 "reconstructs the artificial viscosity's velocities, but alpha is None (no artificial viscosity)")
+        require(self.antuono_gradient in ANTUONO_GRADIENTS, "antuono_gradient",
+                f"must be one of {ANTUONO_GRADIENTS} (Antuono's density gradient inside the momentum pass, or in a "
+                f"pass of its own), got {self.antuono_gradient!r}")
         require(self.mu_across_phases in MU_ACROSS_PHASES, "mu_across_phases",
                 f"must be one of {MU_ACROSS_PHASES} (mu_i + mu_j, or twice their harmonic mean), got "
                 f"{self.mu_across_phases!r}")
@@ -329,5 +336,6 @@ class Numerics:
                             shifting_surface=self.shifting_surface, precision=self.precision,
                             wall_pressure=self.wall_pressure, alpha_across_phases=self.alpha_across_phases,
                             mu_across_phases=self.mu_across_phases, alpha_reconstruction=self.alpha_reconstruction,
+                            antuono_gradient=self.antuono_gradient,
                             **({} if self.skin is None else {"skin": self.skin}),
                             **({} if self.rho_band is None else {"rho_band": self.rho_band}))
