@@ -37,6 +37,7 @@ STUDIES = {  # study: (dx in m, the timed window's start and end in s)
     "dam_break": (0.0025, 0.35, 0.40),
     "wave_tank": (0.01, 3.0, 3.3),
     "submerged_structure": (0.01, 3.0, 3.3),
+    "cylinder": (0.005, 1.0, 1.25),  # D / 20, Re = 20; a wake from t = 0 (the fluid starts at U0)
 }
 
 
