@@ -10,10 +10,10 @@ Each study is built at its paper size (the dam break at dx = 0.0025 m, the tanks
 STUDIES below; ``--set wave_tank:dx=0.02`` and the like change it) and run through the
 coupling loop (coupling.loop.run_scene) from rest to the start of its flowing window, untimed;
 the fluid's, the structures' and the coupling scheme's states are saved there.  Then, round
-after round, each study is put back in that state and runs its window, the windows cut in
-``--chunks`` parts of equal simulated time and the studies' parts interleaved, (STUDIES: the windows
-of benchmarks/pass_costs.py, the dam break's from t sqrt(g/H) = 2) through its coupling
-scheme's ``advance`` (the fluid's step, the piston's or the structure's kinematics and loads;
+after round, each study is put back in that state and runs its window (STUDIES: the windows
+of benchmarks/pass_costs.py, the dam break's from t sqrt(g/H) = 2), cut in ``--chunks`` parts
+of equal simulated time with the studies' parts interleaved, through its coupling scheme's
+``advance`` (the fluid's step, the piston's or the structure's kinematics and loads;
 probes and output files apart, which pass_costs.py shows are 1-3 % of the tank's step),
 timed.  Every round times the same windows.  Printed: each window's ns per particle-step
 (walls counted), each round's ratio to the first study's window of the same round, and the
@@ -23,7 +23,6 @@ finalises their body solvers.  Run it on a quiet machine.
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import sys
 import tempfile
@@ -107,20 +106,18 @@ def run_windows(windows: dict) -> dict[str, tuple[float, int]]:
     return out
 
 
-def parse_sets(items: list[str], entries: list[str]) -> dict[str, dict]:
-    """{entry: {key: value}} from ENTRY:key=value items (values read as JSON where they parse)."""
-    out: dict[str, dict] = {}
+def parse_sets(items: list[str], entries: list[str]) -> dict[str, dict[str, str]]:
+    """{entry: {key: value}} from ENTRY:key=value items (each entry's pairs read as `oceansph run
+    --set` reads them: studies.params.parse_overrides)."""
+    from studies.params import parse_overrides
+
+    pairs: dict[str, list[str]] = {}
     for item in items:
-        study, _, assignment = item.partition(":")
-        key, eq, text = assignment.partition("=")
-        if study not in entries or not eq or not key:
+        entry, colon, pair = item.partition(":")
+        if entry not in entries or not colon:
             raise SystemExit(f"--set: expected ENTRY:key=value with ENTRY one of --studies {entries}, got {item!r}")
-        try:
-            value = json.loads(text)
-        except ValueError:
-            value = text
-        out.setdefault(study, {})[key] = value
-    return out
+        pairs.setdefault(entry, []).append(pair)
+    return {entry: parse_overrides(p) for entry, p in pairs.items()}
 
 
 def main() -> int:

@@ -56,7 +56,7 @@ class ParticleSet:
     pos_start: np.ndarray | None = None  # the one-pass scheme's r^n, u^n, rho^n within a step (fluid.integrator)
     vel_start: np.ndarray | None = None
     rho_start: np.ndarray | None = None
-    rho_grad: np.ndarray | None = None  # Antuono's density gradient (kg/m^4), carried from the momentum pass to the next continuity pass
+    rho_grad: np.ndarray | None = None  # Antuono's density gradient (kg/m^4), from one pass to a later one
     _spare: dict = field(default_factory=dict, repr=False)  # one sort buffer per (dtype, row shape): see reorder
     _store: dict = field(default_factory=dict, repr=False)
 

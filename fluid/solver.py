@@ -118,6 +118,11 @@ class CellList:
     def resize(self, n: int) -> None:
         self.cell = self._cell[:n]
 
+    @property
+    def order(self) -> np.ndarray:
+        """The last build's sort: sorted position k holds the particle that was at order[k]."""
+        return self._order[: self.cell.shape[0]]
+
     def build(self, ps: ParticleSet) -> int:
         """Sort ``ps`` by cell.  Returns -1, or the index of a particle outside the grid."""
         g = self.grid
@@ -521,7 +526,7 @@ class FluidSolver:
             # the walls' eq. 8 densities are the solver's, not the solid set's: they follow its sort,
             # since the density-gradient pass of the two-pass scheme's own-pass form reads them
             # before the next wall pass (the other wall states are rewritten before they are read)
-            gather_rows(self.wall_rho, self.nbh.scells._order[: self.solid.n], self._wall_rho_spare)
+            gather_rows(self.wall_rho, self.nbh.scells.order, self._wall_rho_spare)
             self.wall_rho, self._wall_rho_spare = self._wall_rho_spare, self.wall_rho
         return bad
 
