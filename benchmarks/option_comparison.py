@@ -13,23 +13,45 @@ import argparse
 import json
 import math
 import sys
+import warnings
+from dataclasses import asdict
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from studies.params import parse_overrides  # noqa: E402
+from studies.params import parse_overrides, resolve  # noqa: E402
+from studies.registry import get_study  # noqa: E402
 from studies.runner import run_study  # noqa: E402
 
 COST_KEYS = ("n_particles", "n_fluid", "n_steps", "dt", "wall_s", "particle_steps_per_s")
 
 
+def differing_parameters(study: str, values: dict, saved: dict) -> list[str]:
+    """Each parameter given in ``values`` whose resolved value is not the one ``saved`` (a
+    summary's "parameters"), as 'name: saved X, asked Y'."""
+    with warnings.catch_warnings():  # the run's own warnings are said when it runs, not here
+        warnings.simplefilter("ignore")
+        asked = asdict(resolve(get_study(study).params, values))
+    out = []
+    for name in values:
+        want = json.loads(json.dumps(asked[name]))  # as a summary stores it: tuples as lists
+        if saved.get(name, "(absent)") != want:
+            out.append(f"{name}: saved {saved.get(name, '(absent)')!r}, asked {want!r}")
+    return out
+
+
 def run_or_reuse(study: str, values: dict, folder: Path) -> dict:
-    """The summary of a completed run in ``folder``, or of a new run there."""
+    """The summary of a completed run in ``folder`` made with ``values``, or of a new run there;
+    a completed run made with other values is refused (SystemExit naming them), not reused."""
     summary = folder / "summary.json"
     if summary.exists():
         s = json.loads(summary.read_text())
         if s.get("status") == "completed":
+            differ = differing_parameters(study, values, s.get("parameters", {}))
+            if differ:
+                raise SystemExit(f"{folder} holds a completed run with other parameters ({'; '.join(differ)}): "
+                                 "give another --out or remove it")
             print(f"reusing {folder}")
             return s
     return run_study(study, values, folder, progress=True, overwrite=True)
