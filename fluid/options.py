@@ -14,6 +14,7 @@ PRECISIONS = ("double", "single")
 WALL_PRESSURES = ("per_phase", "shared")
 MU_ACROSS_PHASES = ("sum", "harmonic")
 ANTUONO_GRADIENTS = ("with_momentum", "own_pass")
+OUT_OF_DOMAIN = ("stop", "remove_air", "remove")
 DAMPER_STABILITY = 0.7
 """The largest alpha_ad c0 dt / h the acoustic damper ran at (max_stable_dt): the dam break at
 dx = 0.005 ran at 0.69 (alpha_ad 4, dt 1e-4 s) and 1.0 (alpha_ad 2, CFL 0.5) and stopped at 1.03
@@ -86,6 +87,12 @@ class FluidOptions:
     phases it acts within a phase only: a pair of two phases takes eq. 7's pressure without it,
     and a wall shares eq. 7's pressure and adds each phase's own pi (equations.momentum_pass,
     wall_pass; two-pass scheme only).
+    out_of_domain: what a fluid particle outside the domain's box does: "stop" the run (the
+    default), or be removed from the set and counted ("remove_air": air particles only, a water
+    particle outside still stops the run; "remove": any), as DualSPHysics excludes the particles
+    that leave its domain.  In the two-phase wave tank at dx = 0.01 m an air particle squeezed
+    by the run-up against the beach went into the wall and, through its three layers, out of the
+    box (README, "Two phases").
     """
 
     dx: float
@@ -112,6 +119,7 @@ class FluidOptions:
     alpha_reconstruction: bool = False
     antuono_gradient: str = "with_momentum"
     acoustic_damper: float | None = None
+    out_of_domain: str = "stop"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dx) and self.dx > 0):
@@ -140,6 +148,8 @@ class FluidOptions:
             raise ValueError(f"precision: must be one of {PRECISIONS}, got {self.precision!r}")
         if self.wall_pressure not in WALL_PRESSURES:
             raise ValueError(f"wall_pressure: must be one of {WALL_PRESSURES}, got {self.wall_pressure!r}")
+        if self.out_of_domain not in OUT_OF_DOMAIN:
+            raise ValueError(f"out_of_domain: must be one of {OUT_OF_DOMAIN}, got {self.out_of_domain!r}")
         if self.mu_across_phases not in MU_ACROSS_PHASES:
             raise ValueError(f"mu_across_phases: must be one of {MU_ACROSS_PHASES}, got {self.mu_across_phases!r}")
         if not isinstance(self.alpha_across_phases, bool):

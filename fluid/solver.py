@@ -45,7 +45,7 @@ from .kernels import cubic_flag, kernel_w
 from .open_boundary import (OpenBoundary, boundary_table, buffer_update_pass, collect_buffers, freeze_buffers,
                             mode_table, update_particles)
 from .options import FluidOptions
-from .particles import KIND_BUFFER, KIND_NAMES, ParticleSet
+from .particles import KIND_BUFFER, KIND_FLUID, KIND_NAMES, ParticleSet
 from .state import FluidState, capture, restore
 
 
@@ -380,8 +380,11 @@ class FluidSolver:
             self._buffer_index = np.empty(fluid.capacity, dtype=np.int64)
             self._n_buffer = 0
             self._buffer_generation = -1
+        elif options.out_of_domain != "stop":  # removal compacts the set within its storage
+            fluid.reserve(fluid.n)
         self.next_ident = int(max(fluid.ident.max(initial=-1), solid.ident.max(initial=-1))) + 1
-        self.lifecycle = {"created": 0, "deleted": 0, "converted": 0}
+        # created, deleted, converted: the open boundaries'; removed_*: out_of_domain "remove*"
+        self.lifecycle = {"created": 0, "deleted": 0, "converted": 0, "removed_water": 0, "removed_air": 0}
         self.rho0_t, self.b_t, self.gamma_t, self.c0_t, self.pb_t = phase_tables(options.phases)
         # the acoustic damper's alpha_ad c0 h of each phase (m^2/s; Sun et al. 2023), or None
         self.damper_t = None if options.acoustic_damper is None else options.acoustic_damper * self.c0_t * options.h
@@ -733,6 +736,12 @@ class FluidSolver:
 
     def _check_guard(self) -> None:
         code = int(self._guard[1])
+        if code == GUARD_OUTSIDE and self.opt.out_of_domain != "stop" and self._remove_outside():
+            f = self.fluid  # the guard again over the particles left (nothing moves: no kick, no damping)
+            lo_b, hi_b = self.opt.rho_band
+            kick_and_guard(f.pos, f.vel, None, f.rho, f.phase, self.rho0_t, 0.0, self.domain_lo[0], self.domain_lo[1],
+                           self.domain_hi[0], self.domain_hi[1], lo_b, hi_b, None, self._guard)
+            code = int(self._guard[1])
         if code != GUARD_OK:
             reason = GUARD_MESSAGES[code]
             if code == GUARD_DENSITY:
@@ -740,6 +749,31 @@ class FluidSolver:
                 reason += (f" ({lo:g}-{hi:g} rho0: a blow-up, or an impact or a tension too violent for c0; "
                            "rho_band widens the band, a larger c0_factor lowers the density's excursion)")
             self._fail(reason, self.fluid, int(self._guard[2]))
+
+    def _remove_outside(self) -> bool:
+        """Remove the fluid particles outside the domain's box (out_of_domain "remove" or, air
+        only, "remove_air"), count them by phase and rebuild the lists; False (nothing removed)
+        where one of them may not be removed (water under "remove_air", a buffer particle), so
+        that the guard stops the run.  Runs only when the guard found a particle outside."""
+        f = self.fluid
+        x, z = f.pos[:, 0], f.pos[:, 1]
+        out = ~((x >= self.domain_lo[0]) & (x <= self.domain_hi[0]) & (z >= self.domain_lo[1])
+                & (z <= self.domain_hi[1]))
+        if (f.kind[out] != KIND_FLUID).any() or (self.opt.out_of_domain == "remove_air" and (f.phase[out] == 0).any()):
+            return False
+        n_air = int(np.count_nonzero(f.phase[out] != 0))
+        self.lifecycle["removed_air"] += n_air
+        self.lifecycle["removed_water"] += int(np.count_nonzero(out)) - n_air
+        rows = np.nonzero(~out)[0]  # a stable compaction: the particles left keep their order
+        for name in f.array_names():
+            store = f.storage(name)
+            store[:rows.size] = store[rows]
+        self.resize_fluid(rows.size)
+        bad = self._rebuild()
+        if bad is not None:
+            ps = self.fluid if bad[0] == "fluid" else self.solid
+            self._fail(GUARD_MESSAGES[GUARD_OUTSIDE], ps, bad[1])
+        return True
 
     def _finish_step(self, dt: float) -> None:
         """Particle shifting where asked, loads on the groups, the clock and the statistics."""

@@ -7,7 +7,8 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from fluid import FluidOptions
-from fluid.options import ANTUONO_GRADIENTS, DAMPER_STABILITY, MU_ACROSS_PHASES, PRECISIONS, WALL_PRESSURES
+from fluid.options import (ANTUONO_GRADIENTS, DAMPER_STABILITY, MU_ACROSS_PHASES, OUT_OF_DOMAIN, PRECISIONS,
+                           WALL_PRESSURES)
 from fluid.kernels import SUPPORT_FACTOR
 
 from .params import ParameterError, ParameterWarning, require
@@ -96,6 +97,11 @@ class Numerics:
     break with no-slip walls at dt = 1e-4 s reaches 1.24 rho0 at its second impact and recovers
     within 0.02 t* (benchmarks/issue14/density_peak.py, README); DualSPHysics's default band is
     0.7-1.3 (RhopOutMin/Max, where it removes the particle instead of stopping).
+    out_of_domain: "stop" (a fluid particle outside the domain stops the run), "remove_air"
+    (an air particle outside is removed and counted, a water particle still stops the run) or
+    "remove" (any is removed and counted), as DualSPHysics excludes them (FluidOptions; the
+    summary's particles_removed).  With one phase "remove_air" is "stop", so that one setting
+    serves both runs of a phase comparison.
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
     scaled with, from the field DEPTH_FIELD), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a
@@ -141,6 +147,7 @@ class Numerics:
     alpha_reconstruction: bool = False
     antuono_gradient: str = "with_momentum"
     acoustic_damper: float | None = None
+    out_of_domain: str = "stop"
 
     def __post_init__(self) -> None:
         if self.h_factor is None:  # the study's kernel for one phase; the paper's (its tested two-phase runs) for two
@@ -178,6 +185,9 @@ class Numerics:
         require(self.wall_pressure in WALL_PRESSURES, "wall_pressure",
                 f"must be one of {WALL_PRESSURES} (two phases: each phase's own wall pressure, or one shared by "
                 f"both as Adami et al. 2012), got {self.wall_pressure!r}")
+        require(self.out_of_domain in OUT_OF_DOMAIN, "out_of_domain",
+                f"must be one of {OUT_OF_DOMAIN} (a fluid particle outside the domain stops the run, or air ones or "
+                f"any are removed and counted), got {self.out_of_domain!r}")
         require(isinstance(self.alpha_across_phases, bool), "alpha_across_phases",
                 f"must be true or false, got {self.alpha_across_phases!r}")
         require(isinstance(self.alpha_reconstruction, bool), "alpha_reconstruction",
@@ -353,5 +363,6 @@ class Numerics:
                             wall_pressure=self.wall_pressure, alpha_across_phases=self.alpha_across_phases,
                             mu_across_phases=self.mu_across_phases, alpha_reconstruction=self.alpha_reconstruction,
                             antuono_gradient=self.antuono_gradient, acoustic_damper=self.acoustic_damper or None,
+                            out_of_domain=self.out_of_domain,
                             **({} if self.skin is None else {"skin": self.skin}),
                             **({} if self.rho_band is None else {"rho_band": self.rho_band}))
