@@ -4,8 +4,8 @@ two finished (or stopped) run folders of the same tank:
 
     python benchmarks/tank_phases_plot.py ONE_PHASE_FOLDER TWO_PHASE_FOLDER --t0 12 --t1 16.4 --out PREFIX
 
-Writes PREFIX_elevation.png (a panel per gauge over t0-t1, s) and PREFIX_beach.png (at the
-two-phase run's snapshot_time, or the last snapshot both runs have before it).
+Writes PREFIX_elevation.png (a panel per gauge over t0-t1, s) and PREFIX_beach.png (each
+run's snapshot nearest to the two-phase run's snapshot_time, or to --beach-t).
 """
 from __future__ import annotations
 

@@ -25,6 +25,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from coupling import run_scene  # noqa: E402
+from fluid.geometry import polyline_signed_distance  # noqa: E402
 from studies.wave_tank import Params, build  # noqa: E402
 
 X_PROBE = 8.5  # m: above the still water and the run-up, under the air
@@ -36,10 +37,9 @@ def trial(dx: float, depth_dx: float, t_end: float, p_background: float | None) 
                p_background=p_background, snapshot_interval=t_end, probe_interval=t_end)
     scene = build(p)
     f = scene.solver.fluid
-    x0 = p.flat_length  # the beach's toe (m)
-    slope = 1.0 / p.beach_slope
-    inward = np.array([slope, -1.0]) / math.hypot(slope, 1.0)  # the beach face's normal, into the beach
-    face = np.array([X_PROBE, (X_PROBE - x0) * slope])
+    face = np.array([X_PROBE, np.interp(X_PROBE, p.bed[:, 0], p.bed[:, 1])])  # on the bed polyline
+    a, b = p.bed[-2], p.bed[-1]  # the beach's segment
+    inward = np.array([b[1] - a[1], a[0] - b[0]]) / math.hypot(*(b - a))  # its normal, into the beach
     start = face + depth_dx * dx * inward
     air = np.nonzero(f.phase == 1)[0]
     k = air[np.argmin(np.hypot(f.pos[air, 0] - X_PROBE, f.pos[air, 1] - face[1] - 0.1))]
@@ -52,7 +52,7 @@ def trial(dx: float, depth_dx: float, t_end: float, p_background: float | None) 
         return f"stopped at t = {result.t:.4f} s: {result.error.split(': ', 1)[-1][:120]}"
     j = int(np.nonzero(scene.solver.fluid.ident == ident)[0][0])
     pos, vel = scene.solver.fluid.pos[j], scene.solver.fluid.vel[j]
-    depth = float(np.dot(pos - face, inward))
+    depth = -float(polyline_signed_distance(pos[None, :2], p.bed)[0])  # below the face (m)
     return (f"depth {depth / dx:+.2f} dx, |u| {math.hypot(*vel):.3f} m/s, rho {scene.solver.fluid.rho[j] / p.rho_air:.3f} "
             f"rho_air")
 
