@@ -93,6 +93,11 @@ class FluidOptions:
     that leave its domain.  In the two-phase wave tank at dx = 0.01 m an air particle squeezed
     by the run-up against the beach went into the wall and, through its three layers, out of the
     box (README, "Two phases").
+    out_of_band: what a fluid particle whose density leaves ``rho_band`` does: "stop" the run
+    (the default), or be removed and counted as out_of_domain's ("remove_air", "remove"), as
+    DualSPHysics excludes the particles outside RhopOutMin-RhopOutMax.  It is for the air that a
+    run-up drives into the beach, where nothing holds it and its density drifts out of the band
+    (README, "Two phases"); a NaN always stops the run.
     """
 
     dx: float
@@ -120,6 +125,7 @@ class FluidOptions:
     antuono_gradient: str = "with_momentum"
     acoustic_damper: float | None = None
     out_of_domain: str = "stop"
+    out_of_band: str = "stop"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dx) and self.dx > 0):
@@ -150,6 +156,8 @@ class FluidOptions:
             raise ValueError(f"wall_pressure: must be one of {WALL_PRESSURES}, got {self.wall_pressure!r}")
         if self.out_of_domain not in OUT_OF_DOMAIN:
             raise ValueError(f"out_of_domain: must be one of {OUT_OF_DOMAIN}, got {self.out_of_domain!r}")
+        if self.out_of_band not in OUT_OF_DOMAIN:
+            raise ValueError(f"out_of_band: must be one of {OUT_OF_DOMAIN}, got {self.out_of_band!r}")
         if self.mu_across_phases not in MU_ACROSS_PHASES:
             raise ValueError(f"mu_across_phases: must be one of {MU_ACROSS_PHASES}, got {self.mu_across_phases!r}")
         if not isinstance(self.alpha_across_phases, bool):

@@ -380,10 +380,10 @@ class FluidSolver:
             self._buffer_index = np.empty(fluid.capacity, dtype=np.int64)
             self._n_buffer = 0
             self._buffer_generation = -1
-        elif options.out_of_domain != "stop":  # removal compacts the set within its storage
+        elif options.out_of_domain != "stop" or options.out_of_band != "stop":  # removal compacts within storage
             fluid.reserve(fluid.n)
         self.next_ident = int(max(fluid.ident.max(initial=-1), solid.ident.max(initial=-1))) + 1
-        # created, deleted, converted: the open boundaries'; removed_*: out_of_domain "remove*"
+        # created, deleted, converted: the open boundaries'; removed_*: out_of_domain / out_of_band "remove*"
         self.lifecycle = {"created": 0, "deleted": 0, "converted": 0, "removed_water": 0, "removed_air": 0}
         self.rho0_t, self.b_t, self.gamma_t, self.c0_t, self.pb_t = phase_tables(options.phases)
         # the acoustic damper's alpha_ad c0 h of each phase (m^2/s; Sun et al. 2023), or None
@@ -736,7 +736,8 @@ class FluidSolver:
 
     def _check_guard(self) -> None:
         code = int(self._guard[1])
-        if code == GUARD_OUTSIDE and self.opt.out_of_domain != "stop" and self._remove_outside():
+        removable = {GUARD_OUTSIDE: self.opt.out_of_domain, GUARD_DENSITY: self.opt.out_of_band}
+        if removable.get(code, "stop") != "stop" and self._remove_caught():
             f = self.fluid  # the guard again over the particles left (nothing moves: no kick, no damping)
             lo_b, hi_b = self.opt.rho_band
             kick_and_guard(f.pos, f.vel, None, f.rho, f.phase, self.rho0_t, 0.0, self.domain_lo[0], self.domain_lo[1],
@@ -750,16 +751,28 @@ class FluidSolver:
                            "rho_band widens the band, a larger c0_factor lowers the density's excursion)")
             self._fail(reason, self.fluid, int(self._guard[2]))
 
-    def _remove_outside(self) -> bool:
-        """Remove the fluid particles outside the domain's box (out_of_domain "remove" or, air
-        only, "remove_air"), count them by phase and rebuild the lists; False (nothing removed)
-        where one of them may not be removed (water under "remove_air", a buffer particle), so
-        that the guard stops the run.  Runs only when the guard found a particle outside."""
+    def _remove_caught(self) -> bool:
+        """Remove the fluid particles the guard caught outside the domain's box (out_of_domain)
+        or outside the density band (out_of_band) where that option removes them ("remove": any,
+        "remove_air": air only), count them by phase and rebuild the lists; False where none
+        may be removed.  A caught particle that may not be (water under "remove_air", a buffer
+        particle, a NaN) stays, for the guard's second look to stop the run on it."""
         f = self.fluid
-        x, z = f.pos[:, 0], f.pos[:, 1]
-        out = ~((x >= self.domain_lo[0]) & (x <= self.domain_hi[0]) & (z >= self.domain_lo[1])
-                & (z <= self.domain_hi[1]))
-        if (f.kind[out] != KIND_FLUID).any() or (self.opt.out_of_domain == "remove_air" and (f.phase[out] == 0).any()):
+        x, z, rho = f.pos[:, 0], f.pos[:, 1], f.rho
+        outside = ~((x >= self.domain_lo[0]) & (x <= self.domain_hi[0]) & (z >= self.domain_lo[1])
+                    & (z <= self.domain_hi[1]))
+        lo_b, hi_b = self.opt.rho_band
+        rho0 = self.rho0_t[f.phase]
+        off_band = ~((rho >= lo_b * rho0) & (rho <= hi_b * rho0))  # NaN too: it is kept below
+        fluid_kind = f.kind == KIND_FLUID
+        finite = np.isfinite(f.pos[:, :2]).all(axis=1) & np.isfinite(f.vel[:, :2]).all(axis=1) & np.isfinite(rho)
+
+        def allowed(mode: str) -> np.ndarray | bool:
+            return False if mode == "stop" else (f.phase != 0 if mode == "remove_air" else True)
+
+        out = fluid_kind & finite & ((outside & allowed(self.opt.out_of_domain))
+                                     | (off_band & allowed(self.opt.out_of_band)))
+        if not out.any():
             return False
         n_air = int(np.count_nonzero(f.phase[out] != 0))
         self.lifecycle["removed_air"] += n_air

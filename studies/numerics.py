@@ -102,6 +102,9 @@ class Numerics:
     "remove" (any is removed and counted), as DualSPHysics excludes them (FluidOptions; the
     summary's particles_removed).  With one phase "remove_air" is "stop", so that one setting
     serves both runs of a phase comparison.
+    out_of_band: the same choice for a fluid particle whose density leaves rho_band (as
+    DualSPHysics removes those outside RhopOutMin-RhopOutMax): "stop", "remove_air" (the air that
+    a run-up drives into the wave tank's beach drifts out of the band there) or "remove".
 
     A study's Params says what the shared checks need: ``depth_scale`` (m, the depth c0 is
     scaled with, from the field DEPTH_FIELD), ``PAPER_DT`` / ``PAPER_DX`` (its fixed dt at a
@@ -148,6 +151,7 @@ class Numerics:
     antuono_gradient: str = "with_momentum"
     acoustic_damper: float | None = None
     out_of_domain: str = "stop"
+    out_of_band: str = "stop"
 
     def __post_init__(self) -> None:
         if self.h_factor is None:  # the study's kernel for one phase; the paper's (its tested two-phase runs) for two
@@ -188,6 +192,9 @@ class Numerics:
         require(self.out_of_domain in OUT_OF_DOMAIN, "out_of_domain",
                 f"must be one of {OUT_OF_DOMAIN} (a fluid particle outside the domain stops the run, or air ones or "
                 f"any are removed and counted), got {self.out_of_domain!r}")
+        require(self.out_of_band in OUT_OF_DOMAIN, "out_of_band",
+                f"must be one of {OUT_OF_DOMAIN} (a fluid particle whose density leaves rho_band stops the run, or "
+                f"air ones or any are removed and counted), got {self.out_of_band!r}")
         require(isinstance(self.alpha_across_phases, bool), "alpha_across_phases",
                 f"must be true or false, got {self.alpha_across_phases!r}")
         require(isinstance(self.alpha_reconstruction, bool), "alpha_reconstruction",
@@ -363,6 +370,6 @@ class Numerics:
                             wall_pressure=self.wall_pressure, alpha_across_phases=self.alpha_across_phases,
                             mu_across_phases=self.mu_across_phases, alpha_reconstruction=self.alpha_reconstruction,
                             antuono_gradient=self.antuono_gradient, acoustic_damper=self.acoustic_damper or None,
-                            out_of_domain=self.out_of_domain,
+                            out_of_domain=self.out_of_domain, out_of_band=self.out_of_band,
                             **({} if self.skin is None else {"skin": self.skin}),
                             **({} if self.rho_band is None else {"rho_band": self.rho_band}))

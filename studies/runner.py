@@ -182,7 +182,8 @@ def _run(ready: Prepared, folder: Path, progress: bool, checkpoint_every: float 
         "checkpoint_every": checkpoint_every,
         "resumed_at": None if resume is None else resume.t,
     }
-    if getattr(params, "out_of_domain", "stop") != "stop":  # how many the guard removed instead of stopping
+    if {getattr(params, "out_of_domain", "stop"), getattr(params, "out_of_band", "stop")} != {"stop"}:
+        # how many the guard removed instead of stopping
         life = scene.solver.lifecycle
         summary["particles_removed"] = {"water": life["removed_water"], "air": life["removed_air"]}
     summary |= _figures(study, params, scene, result, folder)

@@ -102,3 +102,31 @@ def test_out_of_domain_is_checked():
     from studies.params import ParameterError, resolve
     with pytest.raises(ParameterError, match=r"^out_of_domain: must be one of"):
         resolve(Params, {"out_of_domain": "ignore"})
+
+
+def test_out_of_band_removes_air_only(tmp_path):
+    """out_of_band = remove_air with two phases: an air particle whose density leaves the band
+    is removed and counted, the run goes on; a water particle out of the band still stops the
+    run, naming it (as out_of_domain's remove_air)."""
+    def off_band(phase, factor):
+        scene = build(Params(dx=0.02, t_end=0.004, phases=2, out_of_band="remove_air"))
+        solver = scene.solver
+        k = int(np.argmin(np.where(solver.fluid.phase == phase, np.abs(solver.fluid.pos[:, 0] - 0.3), np.inf)))
+        solver.fluid.rho[k] *= factor
+        return scene, int(solver.fluid.ident[k])
+    scene, ident = off_band(1, 2.0)
+    n0 = scene.solver.fluid.n
+    result = run_scene(scene, tmp_path / "air", progress=False)
+    assert result.error is None and result.n_steps >= 20
+    assert scene.solver.lifecycle["removed_air"] == 1 and scene.solver.lifecycle["removed_water"] == 0
+    assert scene.solver.fluid.n == n0 - 1 and ident not in scene.solver.fluid.ident
+    scene, ident = off_band(0, 1.25)
+    stopped = run_scene(scene, tmp_path / "water", progress=False)
+    assert stopped.error is not None and "density outside the sane band" in stopped.error
+    assert f"particle {ident}" in stopped.error
+
+
+def test_out_of_band_is_checked():
+    from studies.params import ParameterError, resolve
+    with pytest.raises(ParameterError, match=r"^out_of_band: must be one of"):
+        resolve(Params, {"out_of_band": "drop"})
