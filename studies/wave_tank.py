@@ -702,7 +702,7 @@ def _splash(p: Params, piston: PistonMotion, folder: Path) -> dict:
     """The splash on the beach (the paper's Fig. 14): at each snapshot, the water particles
     torn off the water's body (studies.fields.detached_water, chained at SPLASH_LINK dx); the
     count at snapshot_time, its mean and largest over the snapshots from two periods after the
-    wave train reached the beach's toe; the horizontal velocity of the whole tank and of the
+    wave train reached the beach's toe to t_end; the horizontal velocity of the whole tank and of the
     beach at snapshot_time, air left out, splash ringed in red."""
     start = arrival_time(piston, p.flat_length) + 2.0 * p.T
     times, counts = [], []
@@ -715,7 +715,7 @@ def _splash(p: Params, piston: PistonMotion, folder: Path) -> dict:
     times_a, counts_a = np.array(times), np.array(counts)
     out: dict = {"splash_definition": (f"water particles not chained to the water's body by neighbours closer than "
                                        f"{SPLASH_LINK:g} dx, counted at every snapshot")}
-    late = times_a >= start
+    late = (times_a >= start) & (times_a <= p.t_end + 1e-9)  # to t_end (benchmarks/issue10/figures_until.py)
     if late.any():
         out["splash_particles_mean"] = float(counts_a[late].mean())
         out["splash_particles_max"] = int(counts_a[late].max())
