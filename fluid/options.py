@@ -14,7 +14,7 @@ PRECISIONS = ("double", "single")
 WALL_PRESSURES = ("per_phase", "shared")
 MU_ACROSS_PHASES = ("sum", "harmonic")
 ANTUONO_GRADIENTS = ("with_momentum", "own_pass")
-OUT_OF_DOMAIN = ("stop", "remove_air", "remove")
+REMOVAL_CHOICES = ("stop", "remove_air", "remove")  # out_of_domain, out_of_band
 DAMPER_STABILITY = 0.7
 """The largest alpha_ad c0 dt / h the acoustic damper ran at (max_stable_dt): the dam break at
 dx = 0.005 ran at 0.69 (alpha_ad 4, dt 1e-4 s) and 1.0 (alpha_ad 2, CFL 0.5) and stopped at 1.03
@@ -154,10 +154,10 @@ class FluidOptions:
             raise ValueError(f"precision: must be one of {PRECISIONS}, got {self.precision!r}")
         if self.wall_pressure not in WALL_PRESSURES:
             raise ValueError(f"wall_pressure: must be one of {WALL_PRESSURES}, got {self.wall_pressure!r}")
-        if self.out_of_domain not in OUT_OF_DOMAIN:
-            raise ValueError(f"out_of_domain: must be one of {OUT_OF_DOMAIN}, got {self.out_of_domain!r}")
-        if self.out_of_band not in OUT_OF_DOMAIN:
-            raise ValueError(f"out_of_band: must be one of {OUT_OF_DOMAIN}, got {self.out_of_band!r}")
+        if self.out_of_domain not in REMOVAL_CHOICES:
+            raise ValueError(f"out_of_domain: must be one of {REMOVAL_CHOICES}, got {self.out_of_domain!r}")
+        if self.out_of_band not in REMOVAL_CHOICES:
+            raise ValueError(f"out_of_band: must be one of {REMOVAL_CHOICES}, got {self.out_of_band!r}")
         if self.mu_across_phases not in MU_ACROSS_PHASES:
             raise ValueError(f"mu_across_phases: must be one of {MU_ACROSS_PHASES}, got {self.mu_across_phases!r}")
         if not isinstance(self.alpha_across_phases, bool):

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from fluid import FluidOptions
-from fluid.options import (ANTUONO_GRADIENTS, DAMPER_STABILITY, MU_ACROSS_PHASES, OUT_OF_DOMAIN, PRECISIONS,
+from fluid.options import (ANTUONO_GRADIENTS, DAMPER_STABILITY, MU_ACROSS_PHASES, REMOVAL_CHOICES, PRECISIONS,
                            WALL_PRESSURES)
 from fluid.kernels import SUPPORT_FACTOR
 
@@ -189,11 +189,11 @@ class Numerics:
         require(self.wall_pressure in WALL_PRESSURES, "wall_pressure",
                 f"must be one of {WALL_PRESSURES} (two phases: each phase's own wall pressure, or one shared by "
                 f"both as Adami et al. 2012), got {self.wall_pressure!r}")
-        require(self.out_of_domain in OUT_OF_DOMAIN, "out_of_domain",
-                f"must be one of {OUT_OF_DOMAIN} (a fluid particle outside the domain stops the run, or air ones or "
+        require(self.out_of_domain in REMOVAL_CHOICES, "out_of_domain",
+                f"must be one of {REMOVAL_CHOICES} (a fluid particle outside the domain stops the run, or air ones or "
                 f"any are removed and counted), got {self.out_of_domain!r}")
-        require(self.out_of_band in OUT_OF_DOMAIN, "out_of_band",
-                f"must be one of {OUT_OF_DOMAIN} (a fluid particle whose density leaves rho_band stops the run, or "
+        require(self.out_of_band in REMOVAL_CHOICES, "out_of_band",
+                f"must be one of {REMOVAL_CHOICES} (a fluid particle whose density leaves rho_band stops the run, or "
                 f"air ones or any are removed and counted), got {self.out_of_band!r}")
         require(isinstance(self.alpha_across_phases, bool), "alpha_across_phases",
                 f"must be true or false, got {self.alpha_across_phases!r}")

@@ -21,6 +21,7 @@ sys.path.insert(0, str(ROOT))
 
 from fluid.geometry import polyline_signed_distance  # noqa: E402
 from studies.params import resolve  # noqa: E402
+from studies.runner import _saved_run  # noqa: E402
 from studies.wave_tank import Params  # noqa: E402
 
 
@@ -29,11 +30,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("folder", type=Path, help="a two-phase wave_tank run folder")
     ap.add_argument("--depth", type=float, default=0.001, help="m inside the bed that counts (default 0.001)")
     a = ap.parse_args(argv)
+    _, saved = _saved_run(a.folder)
+    bed = resolve(Params, saved).bed
     with h5py.File(a.folder / "run.h5", "r", locking=False) as f:
-        saved = json.loads(f.attrs["parameters"])
-        saved.pop("study", None)
-        names = set(Params.__dataclass_fields__)
-        bed = resolve(Params, {k: v for k, v in saved.items() if k in names}).bed
         print(f"{'t (s)':>8} {'air inside':>10} {'deepest (m)':>11}")
         snaps = f["snapshots"]
         for key in sorted(snaps):
